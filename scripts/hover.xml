@@ -1,0 +1,30 @@
+<?xml version="1.0"?>
+<runscript name="P1127 hover at 500 ft">
+ <description>
+  The P.1127 hovers at 500 ft, attitude 6 deg, flaps 50, with the attitude
+  hold on, for 30 s. The engine speed, nozzle angle and stick are the hover
+  trim of the model (python -c "from pyanalysis.trim import hover_trim" ...;
+  tests/test_hover.py checks that they still trim it).
+  Run: jsbsim --root . --script scripts/hover.xml
+ </description>
+ <use aircraft="P1127" initialize="hover500"/>
+ <run start="0.0" end="30.0" dt="0.008333333333333333">
+  <event name="Hover controls">
+   <condition>simulation/sim-time-sec ge 0.0</condition>
+   <set name="fcs/flap-cmd-norm" value="1.0"/>
+   <set name="fcs/rpm-cmd-pct" value="90.4796"/>
+   <set name="fcs/nozzle-cmd-deg" value="83.998"/>
+   <set name="fcs/stick-cmd-in" value="-1.4163"/>
+   <set name="ap/theta-ref-deg" value="6.0"/>
+   <set name="ap/attitude-hold-engage" value="1"/>
+  </event>
+  <event name="End of hover">
+   <condition>simulation/sim-time-sec ge 29.99</condition>
+   <notify>
+    <property caption="h_ft">position/h-sl-ft</property>
+    <property caption="theta_deg">attitude/theta-deg</property>
+    <property caption="u_fps">velocities/u-fps</property>
+   </notify>
+  </event>
+ </run>
+</runscript>

@@ -1,0 +1,92 @@
+<?xml version="1.0"?>
+<system name="P1127-fcs">
+ <documentation>
+  Pilot's longitudinal controls of the P.1127 (thesis Sec. II, Sec. III "F_R and
+  M_R", Figs. 10 and 11):
+  - control stick fcs/stick-cmd-in, inches, positive FORWARD (nose down); the
+    attitude hold adds ap/stick-hold-in; the sum is fcs/stick-pos-in;
+  - all-moving tailplane geared to the stick (Fig. 10): fcs/tail-incidence-rad;
+  - nozzle lever fcs/nozzle-cmd-deg and a rate-limited nozzle actuator,
+    0 to 98.5 deg, rate fcs/nozzle-rate-dps (the thesis's transition: 3.5);
+  - flaps fcs/flap-cmd-norm: 0 up, 1 down 50 deg (the only two positions);
+  - throttle fcs/rpm-cmd-pct, engine speed in per cent of maximum, one lever
+    for both Pegasus streams.
+ </documentation>
+
+ <property value="0.0">fcs/stick-cmd-in</property>
+ <property value="84.0">fcs/nozzle-cmd-deg</property>
+ <property value="90.0">fcs/nozzle-rate-dps</property>
+ <property value="95.0">fcs/rpm-cmd-pct</property>
+
+ <channel name="Pitch">
+  <summer name="fcs/stick-pos-in">
+   <description>Stick position, in, positive forward: pilot plus attitude hold</description>
+   <input>fcs/stick-cmd-in</input>
+   <input>ap/stick-hold-in</input>
+  </summer>
+
+  <fcs_function name="fcs/tail-incidence-rad">
+   <description>Tail incidence i_t against stick, rad (Fig. 10, as linearised by section in Appendix B: i_t = 0 at -2 in, 0.0611 at 0, 0.1133 at 1.6 in, -0.0786 at -5 in); beyond, the last slopes continue to the stabilator's travel of +12 and -10 deg (Sec. II)</description>
+   <function>
+    <table>
+     <independentVar lookup="row">fcs/stick-pos-in</independentVar>
+     <tableData>
+      -8.661  -0.17453
+      -5.0    -0.0786
+      -2.0     0.0
+       0.0     0.0611
+       1.6     0.1133
+       4.547   0.20944
+     </tableData>
+    </table>
+   </function>
+  </fcs_function>
+
+  <pure_gain name="fcs/tail-incidence-deg">
+   <input>fcs/tail-incidence-rad</input>
+   <gain>57.29577951308232</gain>
+  </pure_gain>
+ </channel>
+
+ <channel name="Nozzles">
+  <fcs_function name="fcs/nozzle-rate-limit-dps">
+   <description>Rate limit the actuator applies, deg/s: fcs/nozzle-rate-dps once the run has started; none at sim time 0, so that an initial condition (run_ic, a script's start) puts the nozzles where they are commanded</description>
+   <function>
+    <ifthen>
+     <gt><property>simulation/sim-time-sec</property><value>0.0</value></gt>
+     <property>fcs/nozzle-rate-dps</property>
+     <value>1.0e6</value>
+    </ifthen>
+   </function>
+  </fcs_function>
+  <actuator name="fcs/nozzle-actuator">
+   <description>Nozzle angle delta_j, deg from aft, rate-limited; 0 to 98.5 deg</description>
+   <input>fcs/nozzle-cmd-deg</input>
+   <rate_limit>fcs/nozzle-rate-limit-dps</rate_limit>
+   <clipto>
+    <min>0.0</min>
+    <max>98.5</max>
+   </clipto>
+   <output>fcs/nozzle-pos-deg</output>
+  </actuator>
+  <pure_gain name="fcs/nozzle-pos-rad">
+   <input>fcs/nozzle-pos-deg</input>
+   <gain>0.017453292519943295</gain>
+  </pure_gain>
+ </channel>
+
+ <channel name="Flaps and throttle">
+  <pure_gain name="fcs/flap-pos-norm">
+   <description>Flap position, 0 up, 1 down 50 deg</description>
+   <input>fcs/flap-cmd-norm</input>
+   <gain>1.0</gain>
+   <clipto><min>0.0</min><max>1.0</max></clipto>
+  </pure_gain>
+  <pure_gain name="propulsion/pegasus/rpm-pct">
+   <description>Engine speed N/N_d, per cent; the thrust law holds from zero thrust (50 %) to 100 %</description>
+   <input>fcs/rpm-cmd-pct</input>
+   <gain>1.0</gain>
+   <clipto><min>50.0</min><max>100.0</max></clipto>
+  </pure_gain>
+ </channel>
+</system>

@@ -1,0 +1,160 @@
+"""Pegasus thrust, reaction controls and downwash schedules against the thesis's formulas.
+
+Each expected value is computed here from the thesis's printed statements
+(Appendix B and C Fortran, Sec. III), not read back from the model.
+"""
+
+import numpy as np
+import pytest
+
+from pyanalysis.model import KTS_TO_FPS, FlightState, apply_state
+
+EXACT = 1e-9  # relative: same arithmetic on the same numbers, so round-off only
+
+
+# --- Thrust vector ----------------------------------------------------------------
+
+@pytest.mark.parametrize("nozzle_deg", [0.0, 20.0, 45.0, 84.0, 90.0, 98.5])
+def test_thrust_is_a_unit_vector_times_t1_plus_t2(fdm, nozzle_deg):
+    """At V = 0 with the puffers at zero moment (stick -1.4 in) and F_I switched
+    off, the total body force is the thrust alone: |F| = T1 + T2 and its angle
+    below the FDL is delta_j + theta_0T (theta_0T = 0 here)."""
+    apply_state(fdm, FlightState(nozzle_deg=nozzle_deg, stick_in=-1.4, rpm_pct=95.0,
+                                 extra={"propulsion/pegasus/intake-force-hover-lbf": 0.0}))
+    fx, fz = fdm["forces/fbx-total-lbs"], fdm["forces/fbz-total-lbs"]
+    T = fdm["propulsion/pegasus/thrust-cold-lbf"] + fdm["propulsion/pegasus/thrust-hot-lbf"]
+    assert T == pytest.approx(6450.0 + 7500.0, rel=EXACT)      # Sec. III: 13,950 lbf at 95 %, V = 0
+    assert np.hypot(fx, fz) == pytest.approx(T, rel=EXACT)
+    assert np.degrees(np.arctan2(-fz, fx)) == pytest.approx(nozzle_deg, abs=1e-9)
+
+
+# --- Thrust against speed and RPM ------------------------------------------------------
+
+def _t1_appendix_b(V):
+    """T1 of Appendix B, statements 30-33: segment values 6450, 7100, 7520, 7500 lbf at
+    0, 100, 200, 300 ft/s; C1-C3 from continuity, C4 = C3 (docs/data-provenance.md)."""
+    C1, C2, C3 = (7100 - 6450) / 100, (7520 - 7100) / 100, (7500 - 7520) / 100
+    C4 = C3
+    if V <= 100:
+        return 6450 + C1 * V
+    if V <= 200:
+        return 7100 + C2 * (V - 100)
+    if V <= 300:
+        return 7520 + C3 * (V - 200)
+    return 7500 + C4 * (V - 300)
+
+
+def _c5_from_section_iii():
+    """C5, the hot-stream slope: Sec. III's constant-RPM total slope
+    0.08 T.95 / (0.45 x 423 ft/s) less the mean cold slope over the same 0-423 ft/s."""
+    return 0.08 * 13950 / (0.45 * 423) - (_t1_appendix_b(423) - 6450) / 423
+
+
+@pytest.mark.parametrize("V_fps", [0, 50, 100, 150, 200, 250, 300, 350])
+def test_thrust_against_speed_at_95pct(fdm, V_fps):
+    apply_state(fdm, FlightState(u_fps=float(V_fps), nozzle_deg=0.0, stick_in=-1.4, rpm_pct=95.0))
+    assert fdm["propulsion/pegasus/thrust-cold-lbf"] == pytest.approx(_t1_appendix_b(V_fps), rel=EXACT)
+    # The model's C5 is the Sec. III estimate rounded to 4 figures (3.439): 0.001 lbf/(ft/s) at most
+    # 0.35 lbf at 350 ft/s, so 0.05 lbf per 100 ft/s bounds it.
+    assert fdm["propulsion/pegasus/thrust-hot-lbf"] == pytest.approx(
+        7500 + _c5_from_section_iii() * V_fps, abs=0.05 * (1 + V_fps / 100))
+
+
+@pytest.mark.parametrize("rpm_pct", [80.0, 85.0, 90.0, 95.0, 100.0])
+def test_thrust_against_rpm_sec_iii(fdm, rpm_pct):
+    """Sec. III at V = 0: (T.95 - T)/T.95 = (0.95 - N)/0.45, and its inverse, Appendix C's
+    RPMX = 0.95 - (13950 - T) 0.45/13950, gives the RPM back."""
+    apply_state(fdm, FlightState(nozzle_deg=90.0, stick_in=-1.4, rpm_pct=rpm_pct))
+    T = fdm["propulsion/pegasus/thrust-gross-lbf"]
+    assert T == pytest.approx(13950 * (1 - (0.95 - rpm_pct / 100) / 0.45), rel=EXACT)
+    assert 0.95 - (13950 - T) * 0.45 / 13950 == pytest.approx(rpm_pct / 100, rel=EXACT)
+    assert fdm["propulsion/pegasus/thrust-hot-lbf"] / fdm["propulsion/pegasus/thrust-cold-lbf"] == \
+        pytest.approx(7500 / 6450, rel=EXACT)
+
+
+def test_intake_airflow(fdm):
+    """Appendix B: WA = 370 lbf/s at 95 % and V = 0; Appendix C: WA = 315 + C60 T."""
+    apply_state(fdm, FlightState(nozzle_deg=90.0, rpm_pct=95.0))
+    assert fdm["propulsion/pegasus/airflow-lbs_sec"] == pytest.approx(370.0, rel=EXACT)
+    apply_state(fdm, FlightState(nozzle_deg=90.0, rpm_pct=50.0))  # zero thrust
+    assert fdm["propulsion/pegasus/airflow-lbs_sec"] == pytest.approx(315.0, rel=EXACT)
+
+
+@pytest.mark.parametrize("nozzle_deg", [0.0, 45.0, 90.0])
+def test_jet_induced_intake_force(fdm, nozzle_deg):
+    """F_I = (DELJ/1.57) FIO with FIO = 200 lbf (Sec. III, Ref 2:7)."""
+    apply_state(fdm, FlightState(nozzle_deg=nozzle_deg))
+    assert fdm["propulsion/pegasus/intake-force-lbf"] == pytest.approx(200.0 * nozzle_deg / 90.0, rel=EXACT, abs=1e-12)
+
+
+# --- Reaction controls ---------------------------------------------------------------
+
+@pytest.mark.parametrize("rpm_pct", [95.0, 88.0])
+@pytest.mark.parametrize("nozzle_deg", [0.0, 10.0, 20.0, 60.0])
+def test_bleed_schedule(fdm, nozzle_deg, rpm_pct):
+    """w_b/w_bmax = [1 - 2.14 (1 - N/N_d)], full for delta_j >= 20 deg, linear to 0 at 0;
+    M_R = (C_b/0.893) M_R.95 (Sec. III)."""
+    stick = 1.3
+    apply_state(fdm, FlightState(nozzle_deg=nozzle_deg, rpm_pct=rpm_pct, stick_in=stick))
+    wb = (1 - 2.14 * (1 - rpm_pct / 100)) * min(1.0, nozzle_deg / 20.0)
+    assert fdm["rcs/bleed-fraction"] == pytest.approx(wb, rel=EXACT, abs=1e-12)
+    m95 = -12000.0 - (19000.0 - 12000.0) / 0.6 * (stick - 1.0)   # Fortran statement 41, C16 by continuity
+    assert fdm["rcs/moment-lbft"] == pytest.approx(m95 * wb / (1 - 2.14 * 0.05), rel=EXACT, abs=1e-9)
+
+
+@pytest.mark.parametrize("stick_in,moment", [(-8.0, 16200.0), (-5.0, 16200.0), (-1.4, 0.0),
+                                             (1.0, -12000.0), (1.6, -19000.0), (4.0, -19000.0)])
+def test_reaction_moment_against_stick_fig11(fdm, stick_in, moment):
+    """Fig. 11 as the Fortran linearises it: saturating at 16,200 and -19,000 ft lbf."""
+    apply_state(fdm, FlightState(nozzle_deg=90.0, rpm_pct=95.0, stick_in=stick_in))
+    assert fdm["rcs/moment-lbft"] == pytest.approx(moment, abs=1e-9)
+    # Puffer force = moment / arm; the moment it makes about the CG is M_R itself.
+    arm_nose = (fdm["inertia/cg-x-in"] - fdm["external_reactions/nose-puffer/location-x-in"]) / 12
+    arm_tail = (fdm["external_reactions/tail-puffer/location-x-in"] - fdm["inertia/cg-x-in"]) / 12
+    made = fdm["rcs/nose-force-lbf"] * arm_nose - fdm["rcs/tail-force-lbf"] * arm_tail
+    assert made == pytest.approx(moment, abs=1e-9)
+
+
+@pytest.mark.parametrize("stick_in,it_rad", [(-5.0, -0.0786), (-2.0, 0.0), (0.0, 0.0611), (1.6, 0.1133),
+                                             (-3.5, -0.0393), (0.8, 0.0611 + 0.8 * (0.1133 - 0.0611) / 1.6),
+                                             (10.0, np.radians(12.0)), (-12.0, np.radians(-10.0))])
+def test_tail_incidence_against_stick_fig10(fdm, stick_in, it_rad):
+    """Fig. 10 as the Fortran linearises it (ETA statements), limited to +12/-10 deg (Sec. II)."""
+    apply_state(fdm, FlightState(nozzle_deg=90.0, stick_in=stick_in))
+    assert fdm["fcs/tail-incidence-rad"] == pytest.approx(it_rad, abs=2e-5)  # 12 deg is typed as 0.20944
+
+
+# --- Downwash ------------------------------------------------------------------------
+
+EPS_MAX = np.radians(10.0)
+
+
+def _appendix_b(d):
+    """Appendix B statements 20-23 (delta_j in deg; 0.523 rad = 30 deg, 1.046 = 60 deg),
+    with d eps/d alpha = 0 above 60 deg as the text says (docs/errata.md E5)."""
+    if d > 60:
+        return 0.0, 0.0
+    if d > 30:
+        return (0.5 + 0.5 * (60 - d) / 30) * EPS_MAX, 1 - (0.5 - (60 - d) / 30 * 0.5)
+    return d / 30 * EPS_MAX, 0.39 + 0.61 / 30 * d
+
+
+def _appendix_c(d):
+    """Appendix C statements 20-23, with eps_0 -> 0 at delta_j = 0 as the text says (E6)."""
+    if d > 60:
+        return max(0.0, (90 - d) / 30) * EPS_MAX, 1 - max(0.0, min(1.0, (d - 60) / 30))
+    if d > 30:
+        return EPS_MAX, 1.0
+    return d / 30 * EPS_MAX, 0.39 + 0.61 / 30 * d
+
+
+NOZZLES = [0.0, 5.0, 15.0, 25.0, 30.0, 40.0, 50.0, 59.9, 65.0, 75.0, 85.0, 95.0]
+
+
+@pytest.mark.parametrize("schedule,formula", [(0, _appendix_b), (1, _appendix_c)], ids=["accelerating", "steady"])
+@pytest.mark.parametrize("nozzle_deg", NOZZLES)
+def test_downwash_schedules(fdm, schedule, formula, nozzle_deg):
+    apply_state(fdm, FlightState(nozzle_deg=nozzle_deg, downwash_schedule=schedule))
+    eps0, deda = formula(nozzle_deg)
+    assert fdm["aero/downwash-eps0-rad"] == pytest.approx(eps0, rel=1e-9, abs=1e-12)
+    assert fdm["aero/downwash-deda"] == pytest.approx(deda, rel=1e-9, abs=1e-12)

@@ -1,0 +1,59 @@
+"""Hover: the trim that balances the weight, then 30 s with the attitude hold on."""
+
+import re
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from pyanalysis.model import REPO_ROOT, FlightState, apply_state
+from pyanalysis.trim import trim
+
+
+@pytest.fixture(scope="module")
+def hover(fdm):
+    """Hover at 500 ft, attitude 6 deg, flaps 50: RPM, nozzle and stick for udot = wdot = qdot = 0."""
+    return trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=84.0, rpm_pct=91.0, stick_in=-1.4))
+
+
+def test_hover_trim_balances_weight_with_vertical_thrust(fdm, hover):
+    """In the hover the thrust is vertical (delta_j + theta_0 = 90 deg) and carries the
+    weight plus F_I less the puffer lift (Sec. III, Z equation at V = 0)."""
+    apply_state(fdm, hover.state)
+    assert np.max(np.abs(hover.residuals)) < 1e-6
+    assert hover.controls["nozzle_deg"] + 6.0 == pytest.approx(90.0, abs=0.01)
+    T = fdm["propulsion/pegasus/thrust-cold-lbf"] + fdm["propulsion/pegasus/thrust-hot-lbf"]
+    lift = T - fdm["propulsion/pegasus/intake-force-lbf"] + fdm["rcs/nose-force-lbf"] + fdm["rcs/tail-force-lbf"]
+    # JSBSim flies on a rotating WGS84 Earth: hovering on the equator the lift
+    # balances gravitation less the centripetal acceleration omega^2 r (0.35 %).
+    omega, r = 7.292115e-5, fdm["position/radius-to-vehicle-ft"]
+    g_eff = fdm["accelerations/gravity-ft_sec2"] - omega**2 * r
+    # 1e-5: the J2 gravity field and the CG-vs-reference-point radius leave a few ppm.
+    assert lift == pytest.approx(fdm["inertia/mass-slugs"] * g_eff, rel=1e-5)
+    # The thesis: at 95 % the aircraft accelerates upward from the hover, so hover needs less.
+    assert hover.controls["rpm_pct"] < 95.0
+
+
+def test_hover_30s_with_attitude_hold(fdm, hover):
+    """From the hover trim at 500 ft with the attitude hold engaged, 30 s of flight
+    holds altitude within 20 ft and attitude within 1 deg (the P.1127 issue's bar).
+    Started 1 deg nose-up of the reference, so that the hold has something to do."""
+    apply_state(fdm, replace(hover.state, theta_deg=7.0, attitude_hold=True, theta_ref_deg=6.0))
+    h, theta = [], []
+    while fdm["simulation/sim-time-sec"] < 30.0:
+        fdm.run()
+        h.append(fdm["position/h-sl-ft"])
+        theta.append(fdm["attitude/theta-deg"])
+    h, theta = np.array(h), np.array(theta)
+    assert np.max(np.abs(h - 500.0)) < 20.0, (h.min(), h.max())
+    assert abs(theta[-1] - 6.0) < 1.0 and np.max(np.abs(theta[len(theta) // 2:] - 6.0)) < 1.0, (theta.min(), theta.max())
+
+
+def test_hover_script_uses_the_current_trim(hover):
+    """scripts/hover.xml types the hover trim; it must still be the model's trim
+    (to the 4-5 figures written there)."""
+    text = (REPO_ROOT / "scripts" / "hover.xml").read_text()
+    typed = {k: float(v) for k, v in re.findall(r'<set name="fcs/(rpm-cmd-pct|nozzle-cmd-deg|stick-cmd-in)" value="([-\d.]+)"', text)}
+    assert typed["rpm-cmd-pct"] == pytest.approx(hover.controls["rpm_pct"], abs=1e-4)
+    assert typed["nozzle-cmd-deg"] == pytest.approx(hover.controls["nozzle_deg"], abs=1e-3)
+    assert typed["stick-cmd-in"] == pytest.approx(hover.controls["stick_in"], abs=1e-4)

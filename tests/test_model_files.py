@@ -1,0 +1,78 @@
+"""The P.1127 loads in Python and in the jsbsim CLI, cleanly, and its XML is valid."""
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from pyanalysis.model import REPO_ROOT, xml_files
+
+lxml_etree = pytest.importorskip("lxml.etree")
+
+# What JSBSim prints when it meets a property, element or file it does not know.
+# Words inside property names (ap/theta-error-deg) are not messages.
+WARNING = re.compile(r"(?<![\w/-])(warn\w*|unknown|not found|could not|error|already defined|already been|invalid|unable)(?![\w/-])", re.I)
+
+
+def _schema_for(path: Path) -> str:
+    text = path.read_text()
+    if "<fdm_config" in text:
+        return "JSBSim.xsd"
+    if "<runscript" in text:
+        return "JSBSimScript.xsd"
+    if "<system" in text:
+        return "JSBSimSystem.xsd"
+    return ""
+
+
+MODEL_FILES = [*xml_files(), *sorted((REPO_ROOT / "scripts").glob("*.xml"))]
+
+
+@pytest.mark.parametrize("path", MODEL_FILES, ids=lambda p: str(p.relative_to(REPO_ROOT)))
+def test_xml_validates_against_jsbsim_schema(path, schema_dir):
+    name = _schema_for(path)
+    assert name, f"{path} is neither an aircraft, a system nor a script file"
+    schema = lxml_etree.XMLSchema(lxml_etree.parse(str(schema_dir / name)))
+    doc = lxml_etree.parse(str(path))
+    assert schema.validate(doc), f"{path.name} against {name}:\n{schema.error_log}"
+
+
+def test_loads_in_python_without_warnings():
+    # JSBSim's default debug level, so that every load message is printed.
+    code = ("import jsbsim; f = jsbsim.FGFDMExec(%r); f.set_aircraft_path('aircraft');"
+            "f.set_engine_path('engine'); f.set_systems_path('systems');"
+            "assert f.load_model('P1127'); f.run_ic(); print('LOADED')" % str(REPO_ROOT))
+    env = {k: v for k, v in os.environ.items() if k != "JSBSIM_DEBUG"}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60)
+    text = out.stdout + out.stderr
+    assert out.returncode == 0 and "LOADED" in text, text[-2000:]
+    bad = [line for line in text.splitlines() if WARNING.search(line)]
+    assert not bad, "JSBSim complained while loading P1127:\n" + "\n".join(bad)
+
+
+def _jsbsim_cli():
+    exe = shutil.which("jsbsim") or str(Path(sys.executable).with_name("jsbsim"))
+    if not Path(exe).exists():
+        pytest.skip("the jsbsim command-line program is not installed")
+    return exe
+
+
+def test_hover_script_runs_in_cli(tmp_path):
+    """`jsbsim --root . --script scripts/hover.xml`: 30 s of attitude-held hover.
+
+    Tolerances are the hover requirement of the P.1127 issue: altitude within
+    20 ft of 500 ft and attitude within 1 deg of 6 deg after 30 s.
+    """
+    out = subprocess.run([_jsbsim_cli(), f"--root={REPO_ROOT}", f"--script={REPO_ROOT / 'scripts/hover.xml'}",
+                          "--nohighlight"], capture_output=True, text=True, cwd=tmp_path, timeout=120)
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text[-2000:]
+    bad = [line for line in text.splitlines() if WARNING.search(line)]
+    assert not bad, "jsbsim complained:\n" + "\n".join(bad)
+    values = dict(re.findall(r"^\s*(h_ft|theta_deg) = (\S+)", text, re.M))
+    assert abs(float(values["h_ft"]) - 500.0) < 20.0, values
+    assert abs(float(values["theta_deg"]) - 6.0) < 1.0, values
