@@ -1,0 +1,279 @@
+"""Longitudinal stability derivatives: wind/body axis conversion, moment reference shift.
+
+The thesis (AFIT GAM/AE/68-11, Winters 1968, Section IV, "Hawker Siddeley Derivatives")
+compares its derivatives with Hawker Siddeley's (Ref 2), which were given in wind axes
+at the wing-body aerodynamic centre. It converts them to body axes at the same point with
+equations "derived by a method similar to Babister (Ref 7:696-698)" and tabulates the
+result in Table I. This module implements that conversion, its exact inverse, and the
+shift of the moment reference point that the thesis's Appendix C performs through its
+``H1`` (distance from the wing apex to the moment reference centre).
+
+Derivative names and units (dimensional, per unit mass or per unit pitch inertia, as in
+the thesis's Section IV):
+
+=========  ===============================  ==================
+key        definition                       unit
+=========  ===============================  ==================
+``Xu``     (1/m) dX/du                      1/s
+``Xw``     (1/m) dX/dw                      1/s
+``Zu``     (1/m) dZ/du                      1/s
+``Zw``     (1/m) dZ/dw                      1/s
+``Zwdot``  (1/m) dZ/dwdot                   dimensionless
+``Zq``     (1/m) dZ/dq                      ft/s per rad/s
+``Mu``     (1/Iyy) dM/du                    1/(ft s)
+``Mw``     (1/Iyy) dM/dw                    1/(ft s)
+``Mwdot``  (1/Iyy) dM/dwdot                 1/ft
+``Mq``     (1/Iyy) dM/dq                    1/s
+=========  ===============================  ==================
+
+Axes are the usual stability-and-control ones: x forward, z down, y to starboard,
+pitching moment M positive nose up. The same key names are used in both axis systems;
+which system a mapping is in is the caller's bookkeeping (the thesis primes the wind-axis
+ones: X'_u', ...).
+
+Missing keys
+------------
+Any of the ten keys may be left out. A missing derivative is taken as NaN, so every
+result that depends on it is NaN; every result key is always returned. (In the shift of
+the moment reference a force derivative whose arm is exactly zero is not used, so e.g.
+``Xu`` may be missing when ``dz_ft == 0``.) Keys other than the ten raise ``KeyError``,
+so that a derivative this module does not transform (``Xq``, ``Xwdot``, ...) is never
+passed through untransformed by mistake.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+__all__ = ["DERIVATIVES", "wind_to_body", "body_to_wind", "shift_moment_reference"]
+
+DERIVATIVES = ("Xu", "Xw", "Zu", "Zw", "Zwdot", "Zq", "Mu", "Mw", "Mwdot", "Mq")
+"""The longitudinal derivatives handled here, in the order of the thesis's equations."""
+
+
+def _read(d: Mapping) -> dict:
+    """The ten derivatives of ``d`` as float arrays, NaN where missing."""
+    unknown = [k for k in d.keys() if k not in DERIVATIVES]
+    if unknown:
+        raise KeyError(f"unknown derivative keys {unknown}; expected a subset of {DERIVATIVES}")
+    return {k: np.asarray(d[k], dtype=float) if k in d else np.float64(np.nan) for k in DERIVATIVES}
+
+
+def _out(values: dict) -> dict:
+    """Plain floats for 0-d results, arrays otherwise."""
+    return {k: (float(v) if np.ndim(v) == 0 else v) for k, v in values.items()}
+
+
+def _sin_cos(alpha_rad, sin_alpha, cos_alpha):
+    if sin_alpha is None and cos_alpha is None:
+        if alpha_rad is None:
+            raise TypeError("give alpha_rad, or both sin_alpha and cos_alpha")
+        a = np.asarray(alpha_rad, dtype=float)
+        return np.sin(a), np.cos(a)
+    if sin_alpha is None or cos_alpha is None:
+        raise TypeError("sin_alpha and cos_alpha must be given together")
+    if alpha_rad is not None:
+        raise TypeError("give either alpha_rad or (sin_alpha, cos_alpha), not both")
+    return np.asarray(sin_alpha, dtype=float), np.asarray(cos_alpha, dtype=float)
+
+
+def _rotate(p: dict, s, c) -> dict:
+    """J -> R J R^T and m -> m R^T for the u, w derivatives, R = [[c, -s], [s, c]]."""
+    Xu, Xw, Zu, Zw, Mu, Mw = (p[k] for k in ("Xu", "Xw", "Zu", "Zw", "Mu", "Mw"))
+    return {
+        "Xu": Xu * c * c - (Xw + Zu) * s * c + Zw * s * s,
+        "Xw": Xw * c * c + (Xu - Zw) * s * c - Zu * s * s,
+        "Zu": Zu * c * c + (Xu - Zw) * s * c - Xw * s * s,
+        "Zw": Zw * c * c + (Zu + Xw) * s * c + Xu * s * s,
+        "Mu": Mu * c - Mw * s,
+        "Mw": Mw * c + Mu * s,
+    }
+
+
+def wind_to_body(d: Mapping, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) -> dict:
+    """Convert longitudinal derivatives from wind axes to body axes (same origin).
+
+    Implements the conversion of the thesis, AFIT GAM/AE/68-11 (Winters 1968), Section IV,
+    "Hawker Siddeley Derivatives" (after Babister, Ref 7:696-698), used to produce the
+    body-axis columns of its Table I.
+
+    Parameters
+    ----------
+    d : mapping
+        Wind-axis derivatives (the thesis's primed X'_u', ...), any subset of
+        :data:`DERIVATIVES`: ``Xu, Xw, Zu, Zw`` [1/s], ``Zwdot`` [-], ``Zq``
+        [ft/s per rad/s], ``Mu, Mw`` [1/(ft s)], ``Mwdot`` [1/ft], ``Mq`` [1/s]. Values may
+        be floats or arrays (broadcast against ``alpha_rad``). Missing keys are NaN
+        (see the module docstring); unknown keys raise ``KeyError``.
+    alpha_rad : float or array_like, optional
+        Angle of attack [rad]: the body x axis lies ``alpha_rad`` nose-up of the wind x
+        axis (the flight-path direction).
+    sin_alpha, cos_alpha : float or array_like, optional
+        Instead of ``alpha_rad``: the sine and cosine to use, for reproducing a hand
+        computation made with tabulated or approximated values (Table I uses its printed
+        sin alpha and cos alpha = 1). With values off the unit circle the map is no longer
+        a rotation and :func:`body_to_wind` is no longer its exact inverse.
+
+    Returns
+    -------
+    dict
+        Body-axis derivatives, all ten keys, same units; floats for scalar input.
+
+    Notes
+    -----
+    With the body axes rotated nose-up by alpha from the wind axes, a vector's body and
+    wind components are related by the rotation R = [[c, -s], [s, c]] (c = cos alpha,
+    s = sin alpha)::
+
+        X = X' c - Z' s            u = u' c - w' s       u' = u c + w s
+        Z = Z' c + X' s            w = u' s + w' c       w' = w c - u s
+        M = M'                     q = q'
+
+    so the force Jacobian transforms as J = R J' R^T and the moment row as m = m' R^T::
+
+        Xu = X'u c^2 - (X'w + Z'u) s c + Z'w s^2
+        Xw = X'w c^2 + (X'u - Z'w) s c - Z'u s^2
+        Zu = Z'u c^2 + (X'u - Z'w) s c - X'w s^2
+        Zw = Z'w c^2 + (Z'u + X'w) s c + X'u s^2
+        Mu = M'u c - M'w s
+        Mw = M'w c + M'u s
+
+    These are the thesis's printed results. Its printed intermediate relations
+    "Z = Z' cos a - X' sin a" and "w' = w cos a + u sin a" carry the wrong sign on the
+    second term (a misprint: they are not a rotation, and do not lead to the printed
+    Xu ... Zw); the rotation above does, and is the form that reproduces Table I.
+
+    Rate derivatives, as in the thesis::
+
+        Zwdot = Z'wdot c        Zq = Z'q c        Mwdot = M'wdot c        Mq = M'q
+
+    ``Zq``, ``Mwdot`` and ``Mq`` are exact given X'q = X'wdot = 0 (the thesis has no such
+    derivatives). ``Zwdot`` is the thesis's approximation: since wdot' = wdot c - udot s,
+    the exact rotation gives Zwdot = Z'wdot c^2 and, in addition, derivatives the
+    linearized body-axis equations (Section V) do not carry: Xwdot = -Z'wdot s c,
+    Xudot = Z'wdot s^2, Zudot = -Z'wdot s c, Mudot = -M'wdot s. The thesis drops the udot
+    terms and keeps a single cos alpha factor in Zwdot; this function does the same.
+    (Hawker Siddeley gave no Z'wdot, so Table I does not test this term.)
+    """
+    p = _read(d)
+    s, c = _sin_cos(alpha_rad, sin_alpha, cos_alpha)
+    out = _rotate(p, s, c)
+    out.update(
+        Zwdot=p["Zwdot"] * c,
+        Zq=p["Zq"] * c,
+        Mwdot=p["Mwdot"] * c,
+        Mq=p["Mq"] * np.ones_like(c),
+    )
+    return _out({k: out[k] for k in DERIVATIVES})
+
+
+def body_to_wind(d: Mapping, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) -> dict:
+    """Convert longitudinal derivatives from body axes to wind axes (same origin).
+
+    The inverse of :func:`wind_to_body` (AFIT GAM/AE/68-11, Section IV, "Hawker Siddeley
+    Derivatives").
+
+    Parameters
+    ----------
+    d : mapping
+        Body-axis derivatives, any subset of :data:`DERIVATIVES`, units as in
+        :func:`wind_to_body`. Missing keys are NaN; unknown keys raise ``KeyError``.
+    alpha_rad : float or array_like, optional
+        Angle of attack [rad] (body x axis nose-up of the wind x axis).
+    sin_alpha, cos_alpha : float or array_like, optional
+        Instead of ``alpha_rad``, the sine and cosine to use.
+
+    Returns
+    -------
+    dict
+        Wind-axis derivatives, all ten keys, same units.
+
+    Notes
+    -----
+    For the u, w derivatives J' = R^T J R and m' = m R, i.e. :func:`wind_to_body` with
+    alpha replaced by -alpha; for a true angle this is the exact inverse. For the rate
+    terms it inverts the thesis's approximation exactly: Z'wdot = Zwdot / c,
+    Z'q = Zq / c, M'wdot = Mwdot / c, M'q = Mq (so it is not the same as rotating by
+    -alpha, which would multiply by c).
+    """
+    p = _read(d)
+    s, c = _sin_cos(alpha_rad, sin_alpha, cos_alpha)
+    out = _rotate(p, -s, c)
+    out.update(
+        Zwdot=p["Zwdot"] / c,
+        Zq=p["Zq"] / c,
+        Mwdot=p["Mwdot"] / c,
+        Mq=p["Mq"] * np.ones_like(c),
+    )
+    return _out({k: out[k] for k in DERIVATIVES})
+
+
+def shift_moment_reference(d: Mapping, dx_ft: float, dz_ft: float = 0.0, *,
+                           mass_slug: float, Iyy_slug_ft2: float) -> dict:
+    """Move the moment reference point of a set of body-axis derivatives.
+
+    The thesis computes its derivatives about a moment reference centre ``H1`` aft of the
+    wing apex (AFIT GAM/AE/68-11, Appendix C comment cards: the wing-body aerodynamic
+    centre for the comparison with Hawker Siddeley, Section IV; the centre of mass for
+    the equations of motion). This function moves that point.
+
+    Parameters
+    ----------
+    d : mapping
+        Body-axis derivatives about the old reference point, any subset of
+        :data:`DERIVATIVES`: ``Xu, Xw, Zu, Zw`` [1/s], ``Zwdot`` [-], ``Zq``
+        [ft/s per rad/s], ``Mu, Mw`` [1/(ft s)], ``Mwdot`` [1/ft], ``Mq`` [1/s].
+    dx_ft : float
+        How far the new reference point lies AFT of the old one [ft] (along -x body).
+    dz_ft : float, optional
+        How far the new reference point lies UP from the old one [ft] (along -z body).
+        Default 0.
+    mass_slug : float
+        Mass m [slug] that divides the X and Z derivatives.
+    Iyy_slug_ft2 : float
+        Pitch inertia Iyy [slug ft^2] that divides the M derivatives (kept the same
+        before and after the shift, see Notes).
+
+    Returns
+    -------
+    dict
+        Derivatives about the new point, all ten keys. The X and Z ones are unchanged.
+
+    Notes
+    -----
+    The new point is P = O + r with r = (-dx, 0, -dz) in body axes. The moment of a force
+    F about P is M_P = M_O - (r x F)_y = M_O - (r_z X - r_x Z) = M_O + dz X - dx Z (lift,
+    Z < 0, ahead of a point further aft pitches nose up). Differentiating, with
+    M. = (1/Iyy) dM/d(.) and X. = (1/m) dX/d(.), and k = m / Iyy::
+
+        Mu    = M_O,u    + k (dz Xu - dx Zu)
+        Mw    = M_O,w    + k (dz Xw - dx Zw)
+        Mwdot = M_O,wdot - k dx Zwdot          (X_wdot = 0)
+        Mq    = M_O,q    - k dx Zq             (X_q = 0)
+
+    Kept as simple as the thesis, which changes only the moment arms (``H1 - h``) in its
+    M derivatives:
+
+    - The motion variables u, w, q are not redefined: strictly, the velocities of the new
+      point are u_P = u_O - q dz and w_P = w_O + q dx, which would add -dx Z_w + dz Z_u to
+      Z_q (and similar terms to X_q, M_q, and qdot terms through wdot_P). These kinematic
+      terms are neglected, so X and Z derivatives are unchanged.
+    - Iyy is not moved by the parallel-axis theorem: all M derivatives before and after
+      are divided by the same ``Iyy_slug_ft2``, as in the thesis.
+
+    Shifting by (dx, dz) and then by (-dx, -dz) is the identity.
+    """
+    p = _read(d)
+    k = mass_slug / Iyy_slug_ft2
+
+    def arm_term(arm, f):
+        return 0.0 if arm == 0 else arm * f
+
+    out = dict(p)
+    out["Mu"] = p["Mu"] + k * (arm_term(dz_ft, p["Xu"]) - arm_term(dx_ft, p["Zu"]))
+    out["Mw"] = p["Mw"] + k * (arm_term(dz_ft, p["Xw"]) - arm_term(dx_ft, p["Zw"]))
+    out["Mwdot"] = p["Mwdot"] - k * arm_term(dx_ft, p["Zwdot"])
+    out["Mq"] = p["Mq"] - k * arm_term(dx_ft, p["Zq"])
+    return _out(out)

@@ -1,0 +1,74 @@
+"""Tables of derivatives and roots along a transition, in the project's CSV contract.
+
+``derivatives.csv``: one row per (point, source, axes); ``roots.csv``: one row
+per root. Units are documented in :data:`UNITS` and written as ``#`` comment
+lines above the header (``pandas.read_csv(path, comment="#")`` reads them).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .axes import DERIVATIVES, body_to_wind
+from .transitions import TransitionPoint
+
+__all__ = ["UNITS", "ROOT_UNITS", "derivative_table", "root_table", "write_csv"]
+
+UNITS = {
+    "V_kts": "kt", "alpha_deg": "deg", "theta_deg": "deg", "nozzle_deg": "deg",
+    "source": "jsbsim | closed_form | hawker_siddeley",
+    "axes": "body_cg (body axes, moments about the CG) | body_ac (body axes about the wing-body a.c.) | "
+            "wind_ac (wind axes about the a.c.)",
+    "Xu": "1/s", "Xw": "1/s", "Zu": "1/s", "Zw": "1/s", "Zwdot": "dimensionless", "Zq": "ft/s per rad/s",
+    "Mu": "1/(ft s)", "Mw": "1/(ft s)", "Mwdot": "1/ft", "Mq": "1/s",
+}
+"""Column units of derivatives.csv (thesis Sec. IV dimensional derivatives)."""
+
+ROOT_UNITS = {
+    "V_kts": "kt", "source": "jsbsim | closed_form", "re": "1/s", "im": "rad/s",
+    "t_double_s": "s, time to double amplitude (unstable roots)",
+    "t_half_s": "s, time to half amplitude (stable roots)", "period_s": "s (oscillatory roots)",
+    "mode": "short period | phugoid | plain description",
+}
+
+
+def derivative_table(points: list[TransitionPoint], source: str = "closed_form") -> pd.DataFrame:
+    """Rows (point x axes) of the closed-form derivatives of a transition."""
+    rows = []
+    for p in points:
+        ac = asdict(p.body_ac)
+        wind = body_to_wind(ac, np.radians(p.alpha_deg))
+        for axes, values in (("body_cg", asdict(p.body_cg)), ("body_ac", ac), ("wind_ac", wind)):
+            rows.append({"V_kts": p.V_kts, "alpha_deg": p.alpha_deg, "theta_deg": p.theta_deg,
+                         "nozzle_deg": p.nozzle_deg, "source": source, "axes": axes,
+                         **{k: float(values[k]) for k in DERIVATIVES}})
+    return pd.DataFrame(rows, columns=list(UNITS))
+
+
+def root_table(points: list[TransitionPoint], source: str = "closed_form") -> pd.DataFrame:
+    """Rows (point x root) of the stability roots about the CG; a complex pair is one
+    mode but both roots are listed."""
+    rows = []
+    for p in points:
+        for m in p.modes:
+            for im in ((m.im, -m.im) if m.im else (0.0,)):
+                rows.append({"V_kts": p.V_kts, "source": source, "re": m.re, "im": im,
+                             "t_double_s": m.t_double_s, "t_half_s": m.t_half_s, "period_s": m.period_s,
+                             "mode": m.label})
+    return pd.DataFrame(rows, columns=list(ROOT_UNITS))
+
+
+def write_csv(df: pd.DataFrame, path: Path | str, units: dict, title: str) -> Path:
+    """Write ``df`` with ``#`` lines giving the title and each column's unit."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w") as f:
+        f.write(f"# {title}\n")
+        for col, unit in units.items():
+            f.write(f"# {col}: {unit}\n")
+        df.to_csv(f, index=False, float_format="%.6g")
+    return path

@@ -1,0 +1,219 @@
+"""The thesis's two transition programs (Appendices B and C), on the thesis's force model.
+
+* :func:`accelerating`: Appendix B. From the hover at 95 % RPM and attitude
+  6 deg, the nozzles retract at 3.5 deg/s; at each step the moment equation is
+  solved for the stick (hence tail incidence and reaction moment), the X and Z
+  equations give the accelerations in Earth axes, and Euler steps of 1 s (the
+  thesis's; finer on request) give the new velocities, climb angle and angle of
+  attack, alpha = theta_0 - gamma.
+* :func:`nonaccelerating`: Appendix C. At alpha 6 deg in level flight, for
+  V = 0, 10, 20 ... ft/s, the X, Z and M equations are solved together for
+  engine speed, nozzle angle and stick. Appendix C reaches the same equilibrium
+  by iteration (the moment with the bleed ratio, then thrust and nozzle angle,
+  then RPM from thrust); solving the three equations at once gives the
+  iteration's fixed point without its 100 lbf ft tolerance.
+
+At every point the closed-form derivatives (:mod:`pyanalysis.closed_form`)
+about the CG and the wing-body a.c., and the roots of the stability quartic
+about the CG (:mod:`pyanalysis.stability`), are evaluated.
+
+The forces are the thesis's (:mod:`pyanalysis.thesis_model`) with the
+P.1127's data from the JSBSim model; the atmosphere is ISA at the given
+altitude (500 ft by default, where the JSBSim transitions fly).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from scipy.optimize import brentq, root
+
+from .closed_form import derivatives_from_model
+from .model import KTS_TO_FPS, AircraftData, FlightState, ModelError
+from .stability import Derivatives, modes, roots
+from .thesis_model import evaluate
+from .trim import CONTROL_LIMITS
+
+__all__ = ["TransitionPoint", "accelerating", "nonaccelerating", "isa_density", "moment_trim_stick"]
+
+G0 = 32.174
+
+
+def isa_density(h_ft: float) -> float:
+    """ISA density [slug/ft^3] at geopotential altitude ``h_ft`` (troposphere)."""
+    T = 518.67 - 0.00356616 * h_ft
+    return 0.0023769 * (T / 518.67) ** 4.2559
+
+
+@dataclass
+class TransitionPoint:
+    """One point of a transition: the trim and, about it, derivatives and roots."""
+
+    t_s: float
+    V_fps: float
+    alpha_deg: float
+    gamma_deg: float
+    theta_deg: float
+    nozzle_deg: float
+    stick_in: float
+    tail_incidence_deg: float
+    rcs_moment_lbft: float
+    rpm_pct: float
+    thrust_cold_lbf: float
+    thrust_hot_lbf: float
+    moment_residual_lbft: float
+    body_cg: Derivatives
+    body_ac: Derivatives
+    roots: np.ndarray
+    modes: list = field(default_factory=list)
+
+    @property
+    def V_kts(self) -> float:
+        return self.V_fps / KTS_TO_FPS
+
+
+def moment_trim_stick(state: FlightState, d: AircraftData, rho: float) -> tuple[float, float]:
+    """Stick [in] that balances the moment about the CG (the thesis's moment
+    equation, solved for l_s), and the moment left [ft lbf] (0 unless the
+    controls saturate). M falls monotonically with forward stick (both the
+    tailplane and the puffers pitch the nose down), so a bracket finds it."""
+    lo, hi = CONTROL_LIMITS["stick_in"]
+
+    def M(stick):
+        return evaluate(replace(state, stick_in=stick), d, rho).M(d.x_cg_in, d.z_cg_in)
+
+    m_lo, m_hi = M(lo), M(hi)
+    if m_lo * m_hi > 0:
+        stick = lo if abs(m_lo) < abs(m_hi) else hi
+        return stick, M(stick)
+    stick = brentq(M, lo, hi, xtol=1e-10)
+    return stick, M(stick)
+
+
+def _point(t, state, gamma, d, rho, residual):
+    fm = evaluate(state, d, rho)
+    cg = derivatives_from_model(fm, d)
+    ac = derivatives_from_model(fm, d, d.x_ac_in, d.z_ac_in)
+    r = roots(cg, state.u_fps, state.w_fps, np.radians(state.theta_deg), g=G0)
+    return TransitionPoint(
+        t_s=t, V_fps=fm.V, alpha_deg=np.degrees(fm.alpha), gamma_deg=gamma, theta_deg=state.theta_deg,
+        nozzle_deg=state.nozzle_deg, stick_in=state.stick_in, tail_incidence_deg=np.degrees(fm.parts["i_t"]),
+        rcs_moment_lbft=fm.parts["M_R"], rpm_pct=state.rpm_pct, thrust_cold_lbf=fm.parts["T1"],
+        thrust_hot_lbf=fm.parts["T2"], moment_residual_lbft=residual, body_cg=cg, body_ac=ac, roots=r,
+        modes=modes(r))
+
+
+def accelerating(d: AircraftData, theta_deg: float = 6.0, rpm_pct: float = 95.0, rate_dps: float = 3.5,
+                 nozzle0_deg: float | None = None, dt: float = 1.0, h_ft: float = 500.0) -> list[TransitionPoint]:
+    """The accelerating transition of Appendix B.
+
+    Parameters
+    ----------
+    d : AircraftData
+    theta_deg : float
+        Constant attitude theta_0 [deg] (thesis 6).
+    rpm_pct : float
+        Constant engine speed [%] (thesis 95).
+    rate_dps : float
+        Nozzle retraction rate [deg/s] (thesis 3.5).
+    nozzle0_deg : float, optional
+        Starting nozzle angle [deg]; default the hover angle, thrust vertical:
+        90 - theta_0 - theta_0T.
+    dt : float
+        Euler step [s]; the thesis's is 1 s.
+    h_ft : float
+        Altitude for the density [ft].
+
+    Returns
+    -------
+    list of TransitionPoint, from the hover to the nozzles at 0 deg.
+    """
+    if not rate_dps > 0:
+        raise ModelError(f"nozzle rate must be positive, got {rate_dps:g} deg/s")
+    if not dt > 0:
+        raise ModelError(f"time step must be positive, got {dt:g} s")
+    rho = isa_density(h_ft)
+    offset = d.prop("propulsion/pegasus/engine-offset-deg")
+    noz = 90.0 - theta_deg - offset if nozzle0_deg is None else nozzle0_deg
+    m = d.mass_slug
+    th = np.radians(theta_deg)
+    u_x = w_z = 0.0  # Earth axes: forward, down [ft/s]
+    t, out = 0.0, []
+    stick = -1.4
+    while True:
+        V = np.hypot(u_x, w_z)
+        gamma = np.arctan2(-w_z, u_x) if V > 0 else 0.0
+        alpha = th - gamma
+        state = FlightState(u_fps=V * np.cos(alpha), w_fps=V * np.sin(alpha), theta_deg=theta_deg,
+                            nozzle_deg=noz, stick_in=stick, rpm_pct=rpm_pct, flaps=1.0, downwash_schedule=0)
+        stick, residual = moment_trim_stick(state, d, rho)
+        state = replace(state, stick_in=stick)
+        out.append(_point(t, state, np.degrees(gamma), d, rho, residual))
+        if noz <= 0.0:
+            return out
+        fm = evaluate(state, d, rho)
+        ax = (fm.X * np.cos(th) + fm.Z * np.sin(th)) / m
+        az = (-fm.X * np.sin(th) + fm.Z * np.cos(th)) / m + G0
+        u_x, w_z = u_x + ax * dt, w_z + az * dt
+        noz = max(0.0, noz - rate_dps * dt)
+        t += dt
+
+
+def nonaccelerating(d: AircraftData, alpha_deg: float = 6.0, dV_fps: float = 10.0, h_ft: float = 500.0,
+                    V_max_fps: float = 600.0) -> list[TransitionPoint]:
+    """The nonaccelerating transition of Appendix C: level flight at constant alpha.
+
+    Parameters
+    ----------
+    d : AircraftData
+    alpha_deg : float
+        Angle of attack [deg], also the attitude in level flight (thesis 6).
+    dV_fps : float
+        Speed step [ft/s] (thesis 10).
+    h_ft : float
+        Altitude for the density [ft].
+    V_max_fps : float
+        Give up above this speed if the nozzles have not reached 0 deg.
+
+    Returns
+    -------
+    list of TransitionPoint from V = 0 until the trimmed nozzle angle reaches 0 deg.
+    """
+    if not dV_fps > 0:
+        raise ModelError(f"speed step must be positive, got {dV_fps:g} ft/s")
+    rho = isa_density(h_ft)
+    a = np.radians(alpha_deg)
+    W = d.mass_slug * G0
+    lim = [CONTROL_LIMITS[c] for c in ("rpm_pct", "nozzle_deg", "stick_in")]
+    x = np.array([90.0, 90.0 - alpha_deg, -1.4])
+    out = []
+    for V in np.arange(0.0, V_max_fps + dV_fps / 2, dV_fps):
+        base = FlightState(u_fps=V * np.cos(a), w_fps=V * np.sin(a), theta_deg=alpha_deg, flaps=1.0,
+                           downwash_schedule=1)
+
+        def trial(x):
+            return replace(base, rpm_pct=float(x[0]), nozzle_deg=float(x[1]), stick_in=float(x[2]))
+
+        def f(x):
+            fm = evaluate(trial(x), d, rho)
+            fx = fm.X * np.cos(a) + fm.Z * np.sin(a)
+            fz = -fm.X * np.sin(a) + fm.Z * np.cos(a) + W
+            return [fx / W, fz / W, fm.M(d.x_cg_in, d.z_cg_in) / (W * d.c_bar_ft)]
+
+        # The nozzles cannot go below 0 deg: solve with the angle free to go
+        # negative (the force law is smooth there) and stop once it does.
+        sol = root(f, x, method="hybr", options={"xtol": 1e-12})
+        res = np.abs(f(sol.x))
+        if not sol.success or res.max() > 1e-9:
+            raise ModelError(f"nonaccelerating trim failed at V = {V:.0f} ft/s: residuals {res}")
+        x = sol.x
+        rpm, noz, stick = x
+        if not (lim[0][0] <= rpm <= lim[0][1] and lim[2][0] <= stick <= lim[2][1]):
+            raise ModelError(f"nonaccelerating trim at V = {V:.0f} ft/s needs RPM {rpm:.1f} % and "
+                             f"stick {stick:.2f} in, outside their travel")
+        state = trial(np.array([rpm, max(noz, 0.0), stick]))
+        if noz <= 0.0:
+            return out
+        out.append(_point(0.0, state, 0.0, d, rho, f(x)[2] * W * d.c_bar_ft))
+    raise ModelError(f"the nozzles did not reach 0 deg by {V_max_fps:g} ft/s")
