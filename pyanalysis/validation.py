@@ -1,0 +1,178 @@
+"""The closed-form derivatives against Hawker Siddeley's Table I, and what the estimates cost.
+
+Table I of the thesis (``tests/data/table1_hawker_siddeley.csv``) gives Hawker
+Siddeley's derivatives of the accelerating transition at 50-200 kt, in wind
+axes and, converted by the thesis, in body axes, both about the wing-body
+aerodynamic centre. :func:`closed_form_at_table1` evaluates the closed form at
+each row's speed and angle of attack, with the nozzle angle the accelerating
+transition (Appendix B, :func:`pyanalysis.transitions.accelerating`) has at
+that speed and the stick that balances the moment there.
+
+:func:`sensitivity` re-evaluates the same comparison with each estimated input
+of ``docs/data-provenance.md`` at the ends of its plausible range, and
+:func:`report` writes the agreement table of ``docs/validation.md``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, replace
+
+import numpy as np
+import pandas as pd
+
+from .axes import body_to_wind
+from .closed_form import derivatives
+from .model import REPO_ROOT, AircraftData, FlightState
+from .transitions import accelerating, isa_density, moment_trim_stick
+
+__all__ = ["TABLE1_PATH", "load_table1", "closed_form_at_table1", "ESTIMATES", "sensitivity", "report",
+           "TARGET", "COMPARED", "xu_breakdown"]
+
+TABLE1_PATH = REPO_ROOT / "tests" / "data" / "table1_hawker_siddeley.csv"
+COMPARED = ("Xu", "Xw", "Zu", "Zw", "Mu", "Mw")
+"""Derivatives Table I gives in body axes at the a.c.; M_q is given in wind axes, equal to body M_q."""
+
+TARGET = {"Xu": 0.20, "Zw": 0.20, "Mq": 0.20}
+"""The issue's target: X_u, Z_w and M_q within 20 % of Hawker Siddeley at every row."""
+
+H_FT = 500.0
+"""Altitude of the comparison (Table I gives none; the transitions fly at 500 ft)."""
+
+
+def load_table1(path=TABLE1_PATH) -> pd.DataFrame:
+    """Table I as transcribed (columns ``*_w`` wind axes, ``*_b`` body axes at the a.c.)."""
+    return pd.read_csv(path, comment="#")
+
+
+def closed_form_at_table1(d: AircraftData, table: pd.DataFrame | None = None, theta_deg: float = 6.0,
+                          rpm_pct: float = 95.0) -> pd.DataFrame:
+    """Closed-form derivatives, body axes and wind axes at the a.c., at each row of Table I.
+
+    Returns a frame with V_kts, alpha_deg, nozzle_deg, stick_in and, per
+    derivative, ``<name>_b`` (body) and ``<name>_w`` (wind).
+    """
+    table = load_table1() if table is None else table
+    rho = isa_density(H_FT)
+    pts = accelerating(d, theta_deg=theta_deg, rpm_pct=rpm_pct)
+    V = np.array([p.V_kts for p in pts])
+    N = np.array([p.nozzle_deg for p in pts])
+    rows = []
+    for _, r in table.iterrows():
+        noz = float(np.interp(r.V_kts, V, N))
+        s = FlightState.from_airspeed(r.V_kts, r.alpha_deg, theta_deg=theta_deg, nozzle_deg=noz,
+                                      rpm_pct=rpm_pct, flaps=1.0, downwash_schedule=0)
+        stick, _ = moment_trim_stick(s, d, rho)
+        cf = asdict(derivatives(replace(s, stick_in=stick), d, rho, d.x_ac_in, d.z_ac_in))
+        wind = body_to_wind(cf, np.radians(r.alpha_deg))
+        rows.append({"V_kts": r.V_kts, "alpha_deg": r.alpha_deg, "nozzle_deg": noz, "stick_in": stick,
+                     **{f"{k}_b": v for k, v in cf.items()}, **{f"{k}_w": float(wind[k]) for k in cf}})
+    return pd.DataFrame(rows)
+
+
+def xu_breakdown(d: AircraftData, V_kts: float) -> dict:
+    """X_u [1/s] at the Table I row ``V_kts``, split by force: intake momentum, wing-body,
+    tail, and the thrust-speed slope of each stream (the chain rule of
+    :mod:`pyanalysis.closed_form`, term by term)."""
+    from .thesis_model import evaluate
+    t = load_table1()
+    r = t[t.V_kts == V_kts].iloc[0]
+    c = closed_form_at_table1(d, t[t.V_kts == V_kts])
+    s = FlightState.from_airspeed(r.V_kts, r.alpha_deg, theta_deg=6.0, nozzle_deg=float(c.nozzle_deg.iloc[0]),
+                                  stick_in=float(c.stick_in.iloc[0]), rpm_pct=95.0, flaps=1.0)
+    fm = evaluate(s, d, isa_density(H_FT))
+    sa, ca = np.sin(fm.alpha), np.cos(fm.alpha)
+    return {comp.name: (comp.X_V * ca - comp.X_a_V * sa + comp.X_u) / d.mass_slug for comp in fm.components}
+
+
+def _with_weight(d: AircraftData, W: float) -> AircraftData:
+    return replace(d, weight_lbf=W, mass_slug=d.mass_slug * W / d.weight_lbf)
+
+
+def _with_prop(d: AircraftData, name: str, value: float) -> AircraftData:
+    return replace(d, props={**d.props, name: value})
+
+
+def _with_nozzle_spacing(d: AircraftData, spacing_in: float) -> AircraftData:
+    """Nozzles re-placed by the provenance's hover moment balance with another spacing."""
+    st = d.stations_in
+    T1 = d.prop("propulsion/pegasus/thrust-cold-ref-static-lbf")
+    T2 = d.prop("propulsion/pegasus/thrust-hot-ref-static-lbf")
+    F_I = d.prop("propulsion/pegasus/intake-force-hover-lbf")
+    ahead = (F_I * (d.x_cg_in - st["intake"]) + T2 * spacing_in) / (T1 + T2)
+    x1 = d.x_cg_in - ahead
+    return replace(d, stations_in={**st, "cold_nozzle": x1, "hot_nozzle": x1 + spacing_in})
+
+
+def _with_station(d: AircraftData, key: str, x_in: float) -> AircraftData:
+    return replace(d, stations_in={**d.stations_in, key: x_in})
+
+
+ESTIMATES = {
+    "weight 11,400 lb": lambda d: _with_weight(d, d.weight_lbf - 1000.0),
+    "weight 13,400 lb": lambda d: _with_weight(d, d.weight_lbf + 1000.0),
+    "I_yy 20,100 (k_y 0.34 L/2)": lambda d: replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (0.34 / 0.36) ** 2),
+    "I_yy 25,100 (k_y 0.38 L/2)": lambda d: replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (0.38 / 0.36) ** 2),
+    "hot thrust slope C5 = 0": lambda d: _with_prop(d, "propulsion/pegasus/thrust-hot-speed-slope-lbf_fps", 0.0),
+    "nozzle spacing 40 in": lambda d: _with_nozzle_spacing(d, 40.0),
+    "nozzle spacing 60 in": lambda d: _with_nozzle_spacing(d, 60.0),
+    "intake 20 in further aft": lambda d: _with_station(d, "intake", d.stations_in["intake"] + 20.0),
+    "tail area 49.3 ft^2 (b_H/b_v)": lambda d: replace(d, S_T_ft2=49.28),
+    "tail a.c. 12 in forward": lambda d: _with_station(d, "tail_ac", d.stations_in["tail_ac"] - 12.0),
+}
+"""Each estimated input of docs/data-provenance.md at an end of its plausible range."""
+
+
+def sensitivity(d: AircraftData, names=("Xu", "Zw", "Mq", "Xw", "Zu", "Mu", "Mw")) -> pd.DataFrame:
+    """Largest change over the Table I rows of each derivative (body axes, a.c.)
+    when one estimate moves to an end of its range, relative to the derivative's
+    largest magnitude over the rows (so that a derivative crossing zero, as M_w
+    does, gives a meaningful figure); rows are the estimates."""
+    base = closed_form_at_table1(d)
+    out = {}
+    for label, change in ESTIMATES.items():
+        alt = closed_form_at_table1(change(d))
+        out[label] = {k: float(np.max(np.abs(alt[f"{k}_b"] - base[f"{k}_b"])) / np.max(np.abs(base[f"{k}_b"])))
+                      for k in names}
+    return pd.DataFrame(out).T
+
+
+def _fmt(x, digits=4):
+    return f"{x:.{digits}g}"
+
+
+def report(d: AircraftData) -> str:
+    """Markdown: the agreement with Table I, row by row, and the sensitivity table."""
+    t = load_table1()
+    cf = closed_form_at_table1(d, t)
+    lines = ["| V kt | alpha deg | nozzle deg | " + " | ".join(
+        f"{k} HS / ours ({'%'})" for k in ("Xu", "Zw", "Mq")) + " |", "|---" * 6 + "|"]
+    for (_, r), (_, c) in zip(t.iterrows(), cf.iterrows()):
+        cells = []
+        for k, hs in (("Xu", r.Xu_b), ("Zw", r.Zw_b), ("Mq", r.Mq_w)):
+            ours = c[f"{k}_b"]
+            err = (ours - hs) / abs(hs)
+            flag = "" if abs(err) <= TARGET[k] else " **miss**"
+            cells.append(f"{_fmt(hs, 3)} / {_fmt(ours, 3)} ({err:+.0%}){flag}")
+        lines.append(f"| {r.V_kts:.0f} | {r.alpha_deg:g} | {c.nozzle_deg:.1f} | " + " | ".join(cells) + " |")
+    main = "\n".join(lines)
+
+    lines = ["| V kt | " + " | ".join(f"{k} HS / ours" for k in ("Xw", "Zu", "Mu", "Mw")) + " | Mwdot ours |",
+             "|---" * 6 + "|"]
+    for (_, r), (_, c) in zip(t.iterrows(), cf.iterrows()):
+        cells = [f"{_fmt(r[f'{k}_b'], 3)} / {_fmt(c[f'{k}_b'], 3)}" for k in ("Xw", "Zu", "Mu", "Mw")]
+        lines.append(f"| {r.V_kts:.0f} | " + " | ".join(cells) + f" | {_fmt(c.Mwdot_b, 3)} |")
+    others = "\n".join(lines)
+
+    lines = ["| V kt | " + " | ".join(f"{k}' HS / ours" for k in ("Xu", "Xw", "Zu", "Zw", "Mu", "Mw", "Mq")) + " |",
+             "|---" * 8 + "|"]
+    for (_, r), (_, c) in zip(t.iterrows(), cf.iterrows()):
+        cells = [f"{_fmt(r[f'{k}_w'], 3)} / {_fmt(c[f'{k}_w'], 3)}" for k in ("Xu", "Xw", "Zu", "Zw", "Mu", "Mw", "Mq")]
+        lines.append(f"| {r.V_kts:.0f} | " + " | ".join(cells) + " |")
+    wind = "\n".join(lines)
+
+    sens = sensitivity(d)
+    lines = ["| estimate at an end of its range | " + " | ".join(sens.columns) + " |", "|---" * (1 + len(sens.columns)) + "|"]
+    for label, row in sens.iterrows():
+        lines.append(f"| {label} | " + " | ".join(f"{v:.0%}" for v in row) + " |")
+    sens_md = "\n".join(lines)
+    return main, others, wind, sens_md
