@@ -143,6 +143,11 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
+def _layout(fig) -> None:
+    # Fixed margins (room for a two-line title): tight_layout costs a draw per figure.
+    fig.subplots_adjust(left=0.15, right=0.96, bottom=0.12, top=0.86)
+
+
 def _fmt(v: float) -> str:
     return f"{v:g}"
 
@@ -212,9 +217,9 @@ def performance_figures(timeseries: pd.DataFrame, out_dir: Path | str,
             ax.axhline(0.0, color="0.6", linewidth=0.8)
         ax.set_xlabel(_V_LABEL)
         ax.set_ylabel(ylabel)
-        ax.set_title(f"{title_lead}{title} ({cite})", fontsize="medium")
+        ax.set_title(f"{title_lead}{title}\n({cite})", fontsize="medium")
         ax.grid(True, alpha=0.3)
-        fig.tight_layout()
+        _layout(fig)
         paths.append(_save(fig, out / f"{stem_prefix}{stem}.png"))
     return paths
 
@@ -297,7 +302,7 @@ def derivative_figures(derivatives: pd.DataFrame, out_dir: Path | str,
         ax.set_ylabel(f"{DERIVATIVE_LABELS[name]} ({DERIVATIVE_UNITS[name]})")
         ax.set_title(_derivative_title(name, axes), fontsize="medium")
         ax.grid(True, alpha=0.3)
-        fig.tight_layout()
+        _layout(fig)
         paths.append(_save(fig, out / f"derivative_{_slug(axes)}_{name}.png"))
     return paths
 
@@ -404,7 +409,7 @@ def root_figures(roots: pd.DataFrame, out_dir: Path | str,
             title += f"\n(cf. thesis Fig. {thesis[1][i]}, {thesis[0]})"
         ax.set_title(title, fontsize="medium")
         ax.grid(True, alpha=0.3)
-        fig.tight_layout()
+        _layout(fig)
         paths.append(_save(fig, out / f"roots_{stem}.png"))
     return paths
 

@@ -11,9 +11,9 @@
 
  <property value="0">ap/attitude-hold-engage</property>
  <property value="6.0">ap/theta-ref-deg</property>
- <property value="0.33">ap/kp-in_per_deg</property>
- <property value="0.23">ap/kq-in_per_dps</property>
- <property value="0.05">ap/ki-in_per_deg_sec</property>
+ <property value="1.2">ap/kp-in_per_deg</property>
+ <property value="0.6">ap/kq-in_per_dps</property>
+ <property value="1.0">ap/ki-in_per_deg_sec</property>
 
  <channel name="Attitude hold">
   <fcs_function name="ap/theta-error-deg">

@@ -33,6 +33,8 @@ CASES = {
     # flaps up, nonaccelerating downwash schedule, puffer thrust cost on
     "120kt flaps0 steady-schedule": S.from_airspeed(120, 6, theta_deg=6, nozzle_deg=45, stick_in=-2.5,
                                                      flaps=0, downwash_schedule=1),
+    "150kt alphadot 0.05": S.from_airspeed(150, 5, theta_deg=6, nozzle_deg=25, stick_in=-0.5,
+                                           extra={"aero/alphadot-ic-rad_sec": 0.05}),
     "100kt bleed-cost rpm88": S.from_airspeed(100, 7, theta_deg=6, nozzle_deg=30, stick_in=1.4, rpm_pct=88,
                                               extra={"rcs/bleed-thrust-cost-enable": 1.0}),
 }
@@ -41,7 +43,7 @@ CASES = {
 def _check(fdm, state, data):
     apply_state(fdm, state)
     cost = bool(state.extra.get("rcs/bleed-thrust-cost-enable", 0.0))
-    e = forces_and_moment(state, data, fdm["atmosphere/rho-slugs_ft3"], fdm["aero/alphadot-rad_sec"], cost)
+    e = forces_and_moment(state, data, fdm["atmosphere/rho-slugs_ft3"], fdm["aero/tail-alphadot-rad_sec"], cost)
     got = {"X": fdm["forces/fbx-total-lbs"], "Z": fdm["forces/fbz-total-lbs"], "M": fdm["moments/m-total-lbsft"]}
     want = {"X": e.X, "Z": e.Z, "M": e.M}
     for k in got:

@@ -93,10 +93,11 @@ def test_missing_optional_columns_do_not_raise(tmp_path):
     ts = _timeseries()[["V_kts", "nozzle_deg", "alpha_deg", "gamma_deg"]]
     der = _derivatives().drop(columns=["Mq", "alpha_deg", "theta_deg", "nozzle_deg"])
     ro = _roots()[["V_kts", "re", "im"]]
-    paths = all_figures(ts, der, ro, tmp_path)
+    paths = (performance_figures(ts, tmp_path) + derivative_figures(der, tmp_path, axes="body_ac")
+             + root_figures(ro, tmp_path))
     for p in paths:
         _assert_png(p)
-    assert (tmp_path / "derivative_body_ac_Mq.png").is_file()
+    assert tmp_path / "derivative_body_ac_Mq.png" in paths
 
 
 def test_all_nan_source_still_writes_figure(tmp_path):
@@ -114,9 +115,9 @@ def test_empty_tables_still_write_figures(tmp_path):
     ts = _timeseries().iloc[:0]
     der = _derivatives().iloc[:0]
     ro = _roots().iloc[:0]
-    paths = all_figures(ts, der, ro, tmp_path)
-    # performance 3, body_cg and body_ac derivatives (the thesis's; no wind_ac rows), 2 root bands
-    assert len(paths) == 3 + 2 * len(DERIVATIVES) + 2
+    paths = (performance_figures(ts, tmp_path) + derivative_figures(der, tmp_path, axes="body_cg")
+             + root_figures(ro, tmp_path))
+    assert len(paths) == 3 + len(DERIVATIVES) + 2
     for p in paths:
         _assert_png(p)
 

@@ -311,6 +311,7 @@
   <property value="10.0">aero/downwash-eps-max-deg</property>
   <property value="0.39">aero/downwash-deda-conventional</property>
   <property value="0">aero/downwash-schedule</property>
+  <property value="0.0">aero/alphadot-ic-rad_sec</property>
 
   <function name="aero/alpha-wing-deg">
    <description>Wing angle of attack alpha_w = alpha + i_w, deg (Appendix A: tables are in wing alpha)</description>
@@ -649,6 +650,15 @@
    </sum>
   </function>
 
+  <function name="aero/tail-alphadot-rad_sec">
+   <description>alphadot seen by the downwash-lag term, rad/s: JSBSim's aero/alphadot-rad_sec once the run has started; at sim time 0 (an initial condition, a linearization point) aero/alphadot-ic-rad_sec, 0 unless set, since JSBSim's alphadot there comes from the accelerations of whatever state was evaluated before</description>
+   <ifthen>
+    <gt><property>simulation/sim-time-sec</property><value>0.0</value></gt>
+    <property>aero/alphadot-rad_sec</property>
+    <property>aero/alphadot-ic-rad_sec</property>
+   </ifthen>
+  </function>
+
   <function name="aero/half-rho-v-slugs_ft2_sec">
    <description>rho V / 2, slug/(ft^2 s): the factor of the rate terms</description>
    <product>
@@ -677,7 +687,7 @@
        <product>
         <difference><value>1.0</value><property>aero/downwash-deda</property></difference>
         <property>aero/downwash-deda</property>
-        <property>aero/alphadot-rad_sec</property>
+        <property>aero/tail-alphadot-rad_sec</property>
        </product>
       </sum>
      </product>

@@ -1,0 +1,279 @@
+"""The P.1127's transitions flown and trimmed in the JSBSim FDM, with linearizations.
+
+* :func:`fly_accelerating` runs ``scripts/accel_transition.xml`` (the thesis's
+  accelerating transition: 95 % RPM, attitude hold 6 deg, nozzles retracting at
+  3.5 deg/s from the hover) and samples the trajectory; at every 10 kt and at
+  each Table I speed it linearizes the FDM about the instantaneous state,
+  quasi-steadily as the thesis does (q and alphadot taken as zero: "the forces
+  and moments are assumed to be those that would be on the vehicle in
+  unaccelerated flight at the same point", Appendix B).
+* :func:`fly_steady` trims the FDM in level flight at alpha 6 deg for V = 0, 10,
+  20 ... ft/s (the nonaccelerating transition of Appendix C) for RPM, nozzle
+  angle and stick, until the nozzles reach 0 deg, and linearizes each point.
+
+At every point the closed form (:mod:`pyanalysis.closed_form`) is evaluated at
+the same state, and the roots of both about the CG are found
+(:mod:`pyanalysis.stability`).
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .closed_form import derivatives
+from .linearize import linearize
+from .model import KTS_TO_FPS, REPO_ROOT, AircraftData, FlightState, ModelError, aircraft_data, load_fdm
+from .stability import Derivatives, modes, roots
+from .trim import TrimError, state_at, trim
+
+__all__ = ["SamplePoint", "Transition", "fly_accelerating", "fly_steady", "TABLE1_SPEEDS_KTS", "Progress"]
+
+TABLE1_SPEEDS_KTS = (50.0, 75.0, 100.0, 125.0, 150.0, 175.0, 200.0)
+TIMESERIES = {
+    "t_s": "simulation/sim-time-sec", "V_kts": "velocities/vtrue-kts", "alpha_deg": "aero/alpha-deg",
+    "gamma_deg": "flight-path/gamma-deg", "theta_deg": "attitude/theta-deg", "nozzle_deg": "fcs/nozzle-pos-deg",
+    "rpm_pct": "propulsion/pegasus/rpm-pct", "stick_in": "fcs/stick-pos-in",
+    "tail_incidence_deg": "fcs/tail-incidence-deg", "rcs_moment_lbft": "rcs/moment-lbft",
+    "thrust_cold_lbf": "propulsion/pegasus/thrust-cold-lbf", "thrust_hot_lbf": "propulsion/pegasus/thrust-hot-lbf",
+    "h_ft": "position/h-sl-ft", "q_deg_sec": "velocities/q-rad_sec",
+}
+"""timeseries.csv columns and the JSBSim properties behind them (q in rad/s, converted)."""
+
+
+class Progress:
+    """A one-line progress report on stderr (rewritten in place on a terminal)."""
+
+    def __init__(self, label: str, enabled: bool = True):
+        self.label, self.enabled = label, enabled
+        self.tty = sys.stderr.isatty()
+        self._last = ""
+
+    def __call__(self, text: str) -> None:
+        if not self.enabled:
+            return
+        line = f"{self.label}: {text}"
+        if self.tty:
+            sys.stderr.write("\r" + line.ljust(len(self._last)))
+            sys.stderr.flush()
+        elif line != self._last:
+            sys.stderr.write(line + "\n")
+        self._last = line
+
+    def done(self) -> None:
+        if self.enabled and self.tty:
+            sys.stderr.write("\n")
+
+
+@dataclass
+class SamplePoint:
+    """A linearization point: the state and the derivatives and roots of each source."""
+
+    V_kts: float
+    state: FlightState
+    derivs: dict            # (source, axes) -> Derivatives
+    roots: dict             # source -> ndarray of complex roots about the CG
+    fglin: np.ndarray | None = None  # JSBSim FGLinearization eigenvalues, if taken
+
+    @property
+    def alpha_deg(self) -> float:
+        return float(np.degrees(self.state.alpha_rad))
+
+
+@dataclass
+class Transition:
+    name: str
+    timeseries: pd.DataFrame
+    points: list = field(default_factory=list)
+
+    def derivative_table(self) -> pd.DataFrame:
+        """derivatives.csv rows: one per (point, source, axes)."""
+        from .axes import DERIVATIVES, body_to_wind
+        rows = []
+        for p in self.points:
+            base = {"V_kts": p.V_kts, "alpha_deg": p.alpha_deg, "theta_deg": p.state.theta_deg,
+                    "nozzle_deg": p.state.nozzle_deg}
+            for (source, axes), dv in p.derivs.items():
+                rows.append({**base, "source": source, "axes": axes, **asdict(dv)})
+                if axes == "body_ac":
+                    w = body_to_wind(asdict(dv), p.state.alpha_rad)
+                    rows.append({**base, "source": source, "axes": "wind_ac", **{k: float(w[k]) for k in DERIVATIVES}})
+        cols = ["V_kts", "alpha_deg", "theta_deg", "nozzle_deg", "source", "axes", *DERIVATIVES]
+        return pd.DataFrame(rows, columns=cols)
+
+    def root_table(self) -> pd.DataFrame:
+        """roots.csv rows: one per root; sources jsbsim, closed_form and, where taken,
+        fglinearization (JSBSim's own linearizer, as a cross-check)."""
+        rows = []
+        for p in self.points:
+            sets = dict(p.roots)
+            if p.fglin is not None:
+                sets["fglinearization"] = p.fglin
+            for source, r in sets.items():
+                for m in modes(r):
+                    for im in ((m.im, -m.im) if m.im else (0.0,)):
+                        rows.append({"V_kts": p.V_kts, "source": source, "re": m.re, "im": im,
+                                     "t_double_s": m.t_double_s, "t_half_s": m.t_half_s,
+                                     "period_s": m.period_s, "mode": m.label})
+        return pd.DataFrame(rows, columns=["V_kts", "source", "re", "im", "t_double_s", "t_half_s", "period_s",
+                                           "mode"])
+
+
+def _snapshot(fdm) -> dict:
+    row = {k: fdm[p] for k, p in TIMESERIES.items()}
+    row["q_deg_sec"] = np.degrees(row["q_deg_sec"])
+    return row
+
+
+def _state_of(fdm) -> FlightState:
+    """The FDM's current state as a FlightState with the controls frozen (q = 0: quasi-steady)."""
+    return FlightState(u_fps=fdm["velocities/u-aero-fps"], w_fps=fdm["velocities/w-aero-fps"],
+                       theta_deg=fdm["attitude/theta-deg"], q_rad_sec=0.0, h_ft=fdm["position/h-sl-ft"],
+                       nozzle_deg=float(np.clip(fdm["fcs/nozzle-pos-deg"], 0.0, 98.5)),
+                       stick_in=fdm["fcs/stick-pos-in"], rpm_pct=fdm["fcs/rpm-cmd-pct"],
+                       flaps=fdm["fcs/flap-cmd-norm"], downwash_schedule=int(round(fdm["aero/downwash-schedule"])))
+
+
+def _linearize_point(fdm, d: AircraftData, state: FlightState, fglin: bool) -> SamplePoint:
+    from .model import apply_state
+    apply_state(fdm, state)
+    rho = fdm["atmosphere/rho-slugs_ft3"]
+    theta0 = np.radians(state.theta_deg)
+    derivs, rts = {}, {}
+    for source, fn in (("jsbsim", lambda x, z: linearize(fdm, state, d, x, z)),
+                       ("closed_form", lambda x, z: derivatives(state, d, rho, x, z))):
+        derivs[(source, "body_cg")] = fn(d.x_cg_in, d.z_cg_in)
+        derivs[(source, "body_ac")] = fn(d.x_ac_in, d.z_ac_in)
+        rts[source] = roots(derivs[(source, "body_cg")], state.u_fps, state.w_fps, theta0)
+    eig = None
+    if fglin:
+        from .fglinearization import jsbsim_longitudinal_A
+        apply_state(fdm, state)
+        A, info = jsbsim_longitudinal_A(fdm)
+        eig = np.sort_complex(np.linalg.eigvals(A))
+        apply_state(fdm, state)
+    return SamplePoint(V_kts=state.V_fps / KTS_TO_FPS, state=state, derivs=derivs, roots=rts, fglin=eig)
+
+
+def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct: float = 95.0,
+                     theta_deg: float = 6.0, nozzle0_deg: float | None = None, every_kts: float = 10.0,
+                     fglin_above_kts: float = 30.0, progress: Progress | None = None,
+                     root: Path = REPO_ROOT) -> Transition:
+    """Fly the accelerating transition in JSBSim (``scripts/accel_transition.xml``).
+
+    Parameters
+    ----------
+    out_dir : path, optional
+        Where JSBSim's own CSV output of the script goes (default: not written).
+    rate_dps, rpm_pct, theta_deg : float
+        Nozzle retraction rate [deg/s], engine speed [%], held attitude [deg].
+    nozzle0_deg : float, optional
+        Starting nozzle angle [deg]; default the hover angle (thrust vertical).
+    every_kts : float
+        Linearize at every multiple of this speed [kt] (and at the Table I speeds).
+    fglin_above_kts : float
+        Take JSBSim's FGLinearization as a cross-check above this speed [kt].
+    progress : Progress, optional
+
+    Returns
+    -------
+    Transition
+    """
+    import jsbsim
+
+    if not rate_dps > 0:
+        raise ModelError(f"nozzle rate must be positive, got {rate_dps:g} deg/s")
+    if nozzle0_deg is not None and not 0.0 <= nozzle0_deg <= 98.5:
+        raise ModelError(f"start nozzle angle {nozzle0_deg:g} deg is outside the actuator's 0 to 98.5 deg")
+    os.environ.setdefault("JSBSIM_DEBUG", "0")
+    fdm = jsbsim.FGFDMExec(str(root))
+    fdm.set_debug_level(0)
+    if out_dir is not None:
+        Path(out_dir).mkdir(parents=True, exist_ok=True)
+        fdm.set_output_path(str(Path(out_dir).resolve()))
+    if not fdm.load_script(str(root / "scripts" / "accel_transition.xml")):
+        raise ModelError("JSBSim could not load scripts/accel_transition.xml")
+    if out_dir is None:
+        fdm.disable_output()
+    fdm["transition/nozzle-rate-dps"] = rate_dps
+    fdm["transition/rpm-pct"] = rpm_pct
+    fdm["transition/theta-ref-deg"] = theta_deg
+    fdm["transition/nozzle-start-deg"] = -1.0 if nozzle0_deg is None else nozzle0_deg
+    fdm.run_ic()
+
+    targets = sorted(set(np.arange(0.0, 1000.0, every_kts)) | set(TABLE1_SPEEDS_KTS))
+    rows, states, n = [], [], 0
+    steps_per_sample = max(1, int(round(0.1 / fdm.get_delta_t())))
+    while True:
+        if n % steps_per_sample == 0:
+            rows.append(_snapshot(fdm))
+        V = fdm["velocities/vtrue-kts"]
+        while targets and V >= targets[0] - 1e-9:
+            states.append((targets.pop(0), _state_of(fdm)))
+        if fdm["fcs/nozzle-pos-deg"] <= 0.0 and fdm["simulation/sim-time-sec"] > 0:
+            rows.append(_snapshot(fdm))
+            break
+        if not fdm.run():
+            raise ModelError("the accelerating-transition script ended before the nozzles reached 0 deg")
+        n += 1
+        if progress and n % 120 == 0:
+            progress(f"flying, t = {fdm['simulation/sim-time-sec']:.0f} s, V = {V:.0f} kt")
+    ts = pd.DataFrame(rows)
+
+    lin = load_fdm(root)
+    d = aircraft_data(lin)
+    tr = Transition("accelerating", ts)
+    for i, (target, state) in enumerate(states):
+        if progress:
+            progress(f"linearizing {i + 1}/{len(states)} at {target:.0f} kt")
+        tr.points.append(_linearize_point(lin, d, state, fglin=state.V_fps / KTS_TO_FPS > fglin_above_kts))
+    return tr
+
+
+def fly_steady(dV_fps: float = 10.0, alpha_deg: float = 6.0, h_ft: float = 500.0, fglin_above_kts: float = 30.0,
+               progress: Progress | None = None, root: Path = REPO_ROOT, V_max_fps: float = 600.0) -> Transition:
+    """The nonaccelerating transition trimmed in JSBSim: level flight at ``alpha_deg``,
+    V = 0, dV, 2 dV ... ft/s, trimmed for RPM, nozzle angle and stick, until the
+    nozzles reach 0 deg (the first speed whose trim needs them below 0)."""
+    if not dV_fps > 0:
+        raise ModelError(f"speed step must be positive, got {dV_fps:g} ft/s")
+    fdm = load_fdm(root)
+    d = aircraft_data(fdm)
+    tr = Transition("nonaccelerating", pd.DataFrame())
+    guess = dict(rpm_pct=90.0, nozzle_deg=90.0 - alpha_deg, stick_in=-1.4)
+    rows, nozzles = [], []
+    for V in np.arange(0.0, V_max_fps + dV_fps / 2, dV_fps):
+        # Wing-borne once the nozzle angle the trend asks for is below 0 deg: past
+        # that speed no trim at this alpha exists (the lift alone exceeds the weight).
+        if len(nozzles) >= 2 and 2 * nozzles[-1] - nozzles[-2] <= 0.0:
+            break
+        if progress:
+            progress(f"trimming at {V:.0f} ft/s")
+        state = state_at(V, 0.0, alpha_deg, h_ft=h_ft, flaps=1.0, downwash_schedule=1, **guess)
+        try:
+            t = trim(fdm, state)
+        except TrimError as e:
+            if "nozzle_deg at min" in str(e):
+                break  # the nozzles would have to go below 0 deg: wing-borne
+            raise
+        if t.controls["nozzle_deg"] <= 1e-6:
+            break
+        guess = t.controls
+        nozzles.append(t.controls["nozzle_deg"])
+        s = t.state
+        from .model import apply_state
+        apply_state(fdm, s)
+        row = _snapshot(fdm)
+        row["t_s"] = np.nan
+        row["trim_residual_max"] = float(np.max(np.abs(t.residuals)))
+        rows.append(row)
+        tr.points.append(_linearize_point(fdm, d, s, fglin=s.V_fps / KTS_TO_FPS > fglin_above_kts))
+    else:
+        raise ModelError(f"the nozzles did not reach 0 deg by {V_max_fps:g} ft/s")
+    tr.timeseries = pd.DataFrame(rows)
+    return tr

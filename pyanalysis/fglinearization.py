@@ -1,0 +1,565 @@
+"""JSBSim's own linearizer, ``jsbsim.FGLinearization``, as an independent cross-check.
+
+``FGLinearization(fdm)`` (JSBSim ``src/initialization/FGLinearization.cpp`` and
+``src/math/FGStateSpace.h``) differentiates the FDM numerically at its current
+state and returns ``A, B, C, D`` of ``x_dot = A x + B u``, ``y = C x + D u``
+(``y = x``). What it does, as read in the source and checked on the P.1127
+(JSBSim 1.3.3):
+
+* States, in this order, with the units it reports in ``x_units``: Vt [ft/s],
+  Alpha [rad], Theta [rad], Q [rad/s], Beta [rad], Phi [rad], P [rad/s],
+  Psi [rad], R [rad/s], Latitude [rad], Longitude [rad], Alt [ft] (a propeller
+  engine would add Rpm states after Q; the P.1127 has none). Inputs: ThtlCmd,
+  DaCmd, DeCmd, DrCmd [norm], i.e. ``fcs/throttle-cmd-norm``,
+  ``fcs/aileron-cmd-norm``, ``fcs/elevator-cmd-norm``, ``fcs/rudder-cmd-norm``.
+  The P.1127 reads none of them (its controls are ``fcs/rpm-cmd-pct``,
+  ``fcs/stick-cmd-in``, ``fcs/nozzle-cmd-deg``, ``fcs/flap-cmd-norm``), so its
+  ``B`` is zero in the longitudinal rows and only ``A`` is of use here.
+* Each entry is the fourth-order central difference
+  ``(8 (f(x+h) - f(x-h)) - (f(x+2h) - f(x-2h))) / (12 h)`` with a fixed absolute
+  step ``h = 1e-4`` in every state's own unit. Each trial state is written to
+  the initial-condition object and evaluated by ``Initialize`` plus runs with
+  integration suspended (so at the FDM's sim time, normally 0), the derivatives
+  read from JSBSim: ``Vt_dot = (u udot + v vdot + w wdot) / Vt``,
+  ``alpha_dot = aero/alphadot-rad_sec``, ``theta_dot = velocities/thetadot``,
+  ``q_dot = accelerations/qdot-rad_sec2``, ``h_dot``.
+* Python API (``jsbsim`` 1.3.3): ``lin.system_matrix`` (A), ``input_matrix``
+  (B), ``output_matrix`` (C), ``feedforward_matrix`` (D), ``state_space``
+  (all four), ``x0``, ``u0``, ``y0`` (the linearization point, in the units
+  above), ``x_names``, ``x_units``, ``u_names``, ``u_units``, ``y_names``,
+  ``y_units`` (tuples of str), ``write_scicoslab(path)``.
+
+Two things the P.1127 needs before it can be linearized this way:
+
+* ``FGLinearization`` reads ``GetEngine(0)->GetThruster()`` unconditionally.
+  The P.1127 has no JSBSim engine (its Pegasus is a ``<system>`` with external
+  forces), so on the project's FDM the call dereferences an empty engine list
+  and **crashes the Python process** (segmentation fault).
+  :func:`load_linearizable_fdm` loads the P.1127 with one zero-power electric
+  engine and a ``direct`` thruster added, in a temporary aircraft directory;
+  it adds no force, moment or mass (``tests/test_fglinearization.py`` checks
+  that the two FDMs agree to round-off), and :func:`jsbsim_longitudinal_A`
+  refuses an FDM without an engine instead of crashing.
+* The P.1127's downwash-lag term (tail lift with ``alphadot``) reads
+  ``aero/alphadot-ic-rad_sec`` (0) at sim time 0, where every linearization
+  point is evaluated, so JSBSim's ``A`` is the quasi-static one, without
+  ``Z_wdot`` and ``M_wdot``. ``downwash_lag=True`` adds them exactly (see
+  :func:`jsbsim_longitudinal_A`).
+
+The body-axis model of ``pyanalysis.stability`` has states (u, w, q, theta);
+:func:`jsbsim_longitudinal_A` converts JSBSim's (Vt, alpha, theta, q) block to
+them by the exact similarity transform of the trim point.
+"""
+
+from __future__ import annotations
+
+import atexit
+import os
+import shutil
+import tempfile
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import root
+
+from .model import AIRCRAFT, KTS_TO_FPS, REPO_ROOT, FlightState, ModelError, apply_state
+from .trim import CONTROL_LIMITS, RESIDUAL_UNITS, RESIDUALS, TrimError
+
+__all__ = [
+    "LONGITUDINAL_STATES",
+    "BODY_STATES",
+    "JSBSIM_UNITS",
+    "LinearizationInfo",
+    "load_linearizable_fdm",
+    "trim_residuals",
+    "level_trim",
+    "va_to_body_jacobian",
+    "jsbsim_longitudinal_A",
+]
+
+LONGITUDINAL_STATES = ("Vt", "Alpha", "Theta", "Q")
+"""FGLinearization's longitudinal states, in its order."""
+
+BODY_STATES = ("u", "w", "q", "theta")
+"""The body-axis states of ``pyanalysis.stability`` [ft/s, ft/s, rad/s, rad]."""
+
+JSBSIM_UNITS = {"Vt": "ft/s", "Alpha": "rad", "Theta": "rad", "Q": "rad/s", "Alt": "ft"}
+"""Units FGLinearization reports (``x_units``) for the states used here."""
+
+FLYING = "aero/airfoils-flying"
+"""1 where alpha is in the linear lift range, 0 where the airfoils are stalled."""
+
+ALPHADOT_IC = "aero/alphadot-ic-rad_sec"
+"""The alphadot the downwash-lag term reads at sim time 0 (aircraft/P1127/P1127.xml)."""
+
+# Properties that must be the same before and after FGLinearization (the
+# controls it does not own, the state, and what the state produces).
+_WATCH = (
+    "fcs/rpm-cmd-pct", "fcs/stick-cmd-in", "fcs/stick-pos-in", "fcs/nozzle-cmd-deg",
+    "fcs/nozzle-pos-deg", "fcs/flap-cmd-norm", "fcs/flap-pos-norm", "fcs/tail-incidence-rad",
+    "aero/downwash-schedule", "ap/attitude-hold-engage", ALPHADOT_IC,
+    "velocities/u-fps", "velocities/w-fps", "velocities/q-rad_sec", "attitude/theta-rad",
+    "position/h-sl-ft", "simulation/sim-time-sec",
+    "propulsion/pegasus/thrust-cold-lbf", "propulsion/pegasus/thrust-hot-lbf",
+    "forces/fbx-total-lbs", "forces/fbz-total-lbs", "moments/m-total-lbsft",
+    *RESIDUALS,
+)
+
+# ---------------------------------------------------------------------------
+# An FDM FGLinearization can work on
+# ---------------------------------------------------------------------------
+
+_NULL_ENGINE = """<?xml version="1.0"?>
+<!-- Zero-power engine: only so that jsbsim.FGLinearization finds an engine 0. -->
+<electric_engine name="fglinearization-null">
+ <power unit="WATTS"> 0.0 </power>
+</electric_engine>
+"""
+
+_NULL_THRUSTER = """<?xml version="1.0"?>
+<!-- Thrust = the engine's power, 0. -->
+<direct name="fglinearization-null"/>
+"""
+
+_PROPULSION = """</external_reactions>
+
+ <!-- Added by pyanalysis/fglinearization.py, not part of the model: a
+      zero-power engine, so that jsbsim.FGLinearization has an engine 0. -->
+ <propulsion>
+  <engine file="fglinearization-null-engine">
+   <thruster file="fglinearization-null-thruster">
+    <location unit="IN"><x>0</x><y>0</y><z>0</z></location>
+    <orient unit="DEG"><pitch>0</pitch><roll>0</roll><yaw>0</yaw></orient>
+   </thruster>
+  </engine>
+ </propulsion>
+"""
+
+_TMP: dict[str, Path] = {}
+
+
+def _null_engine_dirs(root: Path) -> tuple[Path, Path]:
+    """Aircraft and engine directories of the P.1127 plus a null engine (made once per process)."""
+    key = str(root)
+    if key not in _TMP:
+        tmp = Path(tempfile.mkdtemp(prefix="p1127-fglin-"))
+        atexit.register(shutil.rmtree, tmp, True)
+        src = (root / "aircraft" / AIRCRAFT / f"{AIRCRAFT}.xml").read_text()
+        if src.count("</external_reactions>") != 1 or "<propulsion" in src:
+            raise ModelError(f"cannot add a null engine to {AIRCRAFT}.xml: expected one </external_reactions> and no <propulsion>")
+        (tmp / "aircraft" / AIRCRAFT).mkdir(parents=True)
+        (tmp / "engine").mkdir()
+        (tmp / "aircraft" / AIRCRAFT / f"{AIRCRAFT}.xml").write_text(src.replace("</external_reactions>", _PROPULSION))
+        (tmp / "engine" / "fglinearization-null-engine.xml").write_text(_NULL_ENGINE)
+        (tmp / "engine" / "fglinearization-null-thruster.xml").write_text(_NULL_THRUSTER)
+        _TMP[key] = tmp
+    tmp = _TMP[key]
+    return tmp / "aircraft", tmp / "engine"
+
+
+def load_linearizable_fdm(root: Path | str = REPO_ROOT, dt: float = 1.0 / 120.0):
+    """Load the P.1127 with a zero-power engine, so that FGLinearization can run.
+
+    The aircraft file is the repository's ``aircraft/P1127/P1127.xml`` with a
+    ``<propulsion>`` element added after ``<external_reactions>``: one
+    ``electric_engine`` of 0 W driving a ``direct`` thruster (thrust = power =
+    0), no tanks, so no force, moment or mass. It is written to a temporary
+    directory (removed at exit); the systems (``systems/``, and through them
+    ``engine/Pegasus.xml``) are the repository's own, read in place.
+
+    Parameters
+    ----------
+    root : path
+        JSBSim root directory holding ``aircraft/``, ``engine/``, ``systems/``.
+    dt : float
+        Integration time step [s].
+
+    Returns
+    -------
+    jsbsim.FGFDMExec
+        Silent, at the default hover state of :class:`pyanalysis.model.FlightState`,
+        like :func:`pyanalysis.model.load_fdm`.
+    """
+    os.environ.setdefault("JSBSIM_DEBUG", "0")
+    import jsbsim
+
+    root = Path(root).resolve()
+    aircraft_dir, engine_dir = _null_engine_dirs(root)
+    fdm = jsbsim.FGFDMExec(str(root))
+    fdm.set_debug_level(0)
+    fdm.set_aircraft_path(str(aircraft_dir))
+    fdm.set_engine_path(str(engine_dir))
+    fdm.set_systems_path(str(root / "systems"))
+    if not fdm.load_model(AIRCRAFT):
+        raise ModelError(f"JSBSim could not load {AIRCRAFT} with a null engine from {aircraft_dir}")
+    fdm.set_dt(dt)
+    apply_state(fdm, FlightState())
+    return fdm
+
+
+# ---------------------------------------------------------------------------
+# Level-flight trim
+# ---------------------------------------------------------------------------
+
+def trim_residuals(fdm, state: FlightState) -> np.ndarray:
+    """JSBSim's accelerations at ``state``: udot, wdot [ft/s^2], qdot [rad/s^2].
+
+    The state is applied (:func:`pyanalysis.model.apply_state`) and the FDM is
+    left there.
+    """
+    apply_state(fdm, state)
+    return np.array([fdm[name] for name in RESIDUALS])
+
+
+def _level_state(V_kts, x, nozzle_deg, h_ft, flaps):
+    alpha_deg, rpm_pct, stick_in = (float(v) for v in x)
+    return FlightState.from_airspeed(V_kts, alpha_deg, theta_deg=alpha_deg, h_ft=h_ft, nozzle_deg=nozzle_deg,
+                                     rpm_pct=rpm_pct, stick_in=stick_in, flaps=flaps)
+
+
+_STARTS = [(a, n, s) for a in (6.0, 2.0, 10.0) for n in (70.0, 90.0, 55.0) for s in (-4.0, 0.0)]
+
+
+def level_trim(fdm, V_kts: float, nozzle_deg: float = 0.0, h_ft: float = 500.0, *, flaps: float = 1.0,
+               tol: float = 1e-6, require_flying: bool = True) -> FlightState:
+    """Trim the P.1127 in level flight (gamma = 0) at ``V_kts``.
+
+    Solves ``udot = wdot = qdot = 0`` (JSBSim's own accelerations) for
+    (alpha [deg], rpm_pct [%], stick_in [in]) with ``theta = alpha``, at fixed
+    nozzle angle, flaps and altitude, by ``scipy.optimize.root`` (hybr) from a
+    few starting points; the first solution that satisfies every check is
+    returned.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        A loaded P.1127 (:func:`pyanalysis.model.load_fdm` or :func:`load_linearizable_fdm`).
+    V_kts : float
+        True airspeed [kt] (no wind).
+    nozzle_deg : float
+        Nozzle angle delta_j [deg], held.
+    h_ft : float
+        Altitude above sea level [ft].
+    flaps : float
+        0 flaps up, 1 flaps 50 deg.
+    tol : float
+        Largest accepted |residual| [ft/s^2 or rad/s^2], evaluated afresh on the
+        returned state.
+    require_flying : bool
+        Accept only trims with the airfoils in their linear lift range
+        (``aero/airfoils-flying`` = 1). Without it the solver also finds
+        "trims" with the wing stalled (no lift, Appendix B) hanging on the
+        thrust at 40-80 deg angle of attack: not wing-borne flight.
+
+    Returns
+    -------
+    FlightState
+        The trimmed state; ``theta_deg`` = alpha, ``q_rad_sec`` = 0. The FDM is
+        left at it.
+
+    Raises
+    ------
+    pyanalysis.trim.TrimError
+        If no start gives residuals below ``tol`` with rpm within 50-100 %,
+        stick within its travel (-8.661 to 4.547 in) and, if required, the
+        airfoils flying. The message gives the best attempt's residuals and
+        the checks it failed.
+    """
+    checks = {"rpm_pct": CONTROL_LIMITS["rpm_pct"], "stick_in": CONTROL_LIMITS["stick_in"]}
+
+    def f(x):
+        return trim_residuals(fdm, _level_state(V_kts, x, nozzle_deg, h_ft, flaps))
+
+    best = None
+    for x0 in _STARTS:
+        sol = root(f, np.array(x0), method="hybr", options={"xtol": 1e-12})
+        if not np.all(np.isfinite(sol.x)):
+            continue
+        state = _level_state(V_kts, sol.x, nozzle_deg, h_ft, flaps)
+        trim_residuals(fdm, state)          # evaluate twice: the result must not
+        r = trim_residuals(fdm, state)      # depend on the state evaluated before
+        failed = [f"{name} = {getattr(state, name):.4g} outside {lo:g}..{hi:g}"
+                  for name, (lo, hi) in checks.items() if not lo <= getattr(state, name) <= hi]
+        if require_flying and fdm[FLYING] != 1.0:
+            failed.append(f"airfoils stalled at alpha = {sol.x[0]:.3g} deg")
+        rmax = float(np.max(np.abs(r)))
+        if rmax > tol:
+            failed.append(f"max |residual| {rmax:.3g} > {tol:g}")
+        if not failed:
+            return state
+        if best is None or (len(failed), rmax) < (len(best[2]), best[1]):
+            best = (state, rmax, failed, r)
+    if best is None:
+        raise TrimError(f"level trim at {V_kts:g} kt, nozzle {nozzle_deg:g} deg: the solver diverged from every start")
+    state, _, failed, r = best
+    res = ", ".join(f"{n.split('/')[-1]} = {v:.3g} {u}" for n, v, u in zip(RESIDUALS, r, RESIDUAL_UNITS))
+    raise TrimError(f"no level trim at {V_kts:g} kt, nozzle {nozzle_deg:g} deg, flaps {flaps:g}: best attempt "
+                    f"alpha = {state.alpha_rad * 180 / np.pi:.4g} deg, rpm = {state.rpm_pct:.4g} %, "
+                    f"stick = {state.stick_in:.4g} in: {res}; {'; '.join(failed)}")
+
+
+# ---------------------------------------------------------------------------
+# FGLinearization's longitudinal block in body axes
+# ---------------------------------------------------------------------------
+
+def va_to_body_jacobian(Vt_fps: float, alpha_rad: float) -> np.ndarray:
+    """Jacobian T of (u, w, q, theta) with respect to (Vt, alpha, theta, q).
+
+    With ``u = Vt cos(alpha)``, ``w = Vt sin(alpha)``::
+
+        [du    ]   [cos a  -Vt sin a  0  0] [dVt   ]
+        [dw    ] = [sin a   Vt cos a  0  0] [dalpha]
+        [dq    ]   [0       0         0  1] [dtheta]
+        [dtheta]   [0       0         1  0] [dq    ]
+
+    Parameters
+    ----------
+    Vt_fps : float
+        True airspeed [ft/s].
+    alpha_rad : float
+        Angle of attack [rad].
+
+    Returns
+    -------
+    numpy.ndarray
+        (4, 4); u, w in ft/s, q in rad/s, theta in rad against Vt [ft/s],
+        alpha, theta [rad], q [rad/s].
+    """
+    c, s = np.cos(alpha_rad), np.sin(alpha_rad)
+    return np.array([
+        [c, -Vt_fps * s, 0.0, 0.0],
+        [s, Vt_fps * c, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+        [0.0, 0.0, 1.0, 0.0],
+    ])
+
+
+@dataclass
+class LinearizationInfo:
+    """What :func:`jsbsim_longitudinal_A` found besides the body-axis matrix.
+
+    Attributes
+    ----------
+    A_va : numpy.ndarray
+        (4, 4) FGLinearization's block in its states (Vt, alpha, theta, q)
+        [ft/s, rad, rad, rad/s], altitude dropped (with ``downwash_lag``, the
+        corrected block).
+    A_va_static : numpy.ndarray
+        (4, 4) the block as FGLinearization returned it.
+    T : numpy.ndarray
+        (4, 4) :func:`va_to_body_jacobian` at the linearization point;
+        ``A_uwqt = T @ A_va @ inv(T)``.
+    eig : numpy.ndarray
+        Eigenvalues of ``A_uwqt`` [1/s], sorted by ascending real part, then
+        imaginary part.
+    eig_va : numpy.ndarray
+        Eigenvalues of ``A_va`` [1/s], sorted the same way.
+    x0 : dict
+        The linearization point as FGLinearization read it, name -> value, in ``x_units``.
+    x_names, x_units, u_names, u_units : tuple of str
+        FGLinearization's full state and input lists.
+    A_full, B_full : numpy.ndarray
+        FGLinearization's full A (12 x 12) and B (12 x 4).
+    alt_column : numpy.ndarray
+        (4,) d(Vt_dot, alpha_dot, theta_dot, q_dot)/d(Alt) [per ft]: the
+        density-gradient coupling that is dropped.
+    alt_row : numpy.ndarray
+        (4,) d(h_dot)/d(Vt, alpha, theta, q): h_dot = Vt sin(theta - alpha).
+    lateral_coupling : float
+        Largest |A| entry from the lateral and position states (Beta ... Longitude)
+        into the longitudinal rows (Earth rotation terms, ~1e-4 and below).
+    alphadot_column : numpy.ndarray or None
+        (4,) d(Vt_dot, alpha_dot, theta_dot, q_dot)/d(``aero/alphadot-ic-rad_sec``)
+        if ``downwash_lag``, else None.
+    changed : dict
+        Watched properties FGLinearization left different, name -> (before,
+        after); tolerances 1e-9 relative (empty if none).
+    restored : bool
+        The state was re-applied after FGLinearization and every watched
+        property came back to its value before (always False without ``state``).
+    downwash_lag : bool
+        Whether Z_wdot and M_wdot are included.
+    """
+
+    A_va: np.ndarray
+    A_va_static: np.ndarray
+    T: np.ndarray
+    eig: np.ndarray
+    eig_va: np.ndarray
+    x0: dict
+    x_names: tuple
+    x_units: tuple
+    u_names: tuple
+    u_units: tuple
+    A_full: np.ndarray
+    B_full: np.ndarray
+    alt_column: np.ndarray
+    alt_row: np.ndarray
+    lateral_coupling: float
+    alphadot_column: np.ndarray | None = None
+    changed: dict = field(default_factory=dict)
+    restored: bool = False
+    downwash_lag: bool = False
+
+
+def _sorted(ev: np.ndarray) -> np.ndarray:
+    ev = np.asarray(ev, dtype=complex)
+    return ev[np.lexsort((ev.imag, ev.real))]
+
+
+def _snapshot(fdm) -> dict:
+    return {name: float(fdm[name]) for name in _WATCH}
+
+
+def _diff(a: dict, b: dict, rtol: float = 1e-9) -> dict:
+    return {k: (a[k], b[k]) for k in a if abs(a[k] - b[k]) > rtol * max(1.0, abs(a[k]))}
+
+
+def _va_derivatives(fdm) -> np.ndarray:
+    """(Vt_dot, alpha_dot, theta_dot, q_dot) of the evaluated state, as FGStateSpace forms them."""
+    u, w = fdm["velocities/u-fps"], fdm["velocities/w-fps"]
+    udot, wdot = fdm["accelerations/udot-ft_sec2"], fdm["accelerations/wdot-ft_sec2"]
+    V2 = u * u + w * w
+    return np.array([(u * udot + w * wdot) / np.sqrt(V2), (u * wdot - w * udot) / V2,
+                     fdm["velocities/thetadot-rad_sec"], fdm["accelerations/qdot-rad_sec2"]])
+
+
+def _alphadot_column(fdm, state: FlightState, h: float = 1e-3) -> np.ndarray:
+    """d(Vt_dot, alpha_dot, theta_dot, q_dot)/d(alphadot fed to the downwash-lag term), central difference."""
+    def at(adot):
+        extra = dict(state.extra)
+        extra[ALPHADOT_IC] = adot
+        apply_state(fdm, replace(state, extra=extra))
+        return _va_derivatives(fdm)
+
+    a0 = float(state.extra.get(ALPHADOT_IC, 0.0))
+    return (at(a0 + h) - at(a0 - h)) / (2.0 * h)
+
+
+def jsbsim_longitudinal_A(fdm, state: FlightState | None = None, *, downwash_lag: bool = False):
+    """JSBSim's own linearization, longitudinal block, in body states (u, w, q, theta).
+
+    Calls ``jsbsim.FGLinearization(fdm)`` at the FDM's current state (``state``
+    applied first, if given), takes the rows and columns of (Vt, alpha, theta,
+    q) of its A [ft/s, rad, rad, rad/s; the units are checked against its
+    ``x_units``], drops altitude (the density-gradient coupling
+    ``d(...)/dAlt``, ~1e-4 per ft and below, is kept in ``info.alt_column``;
+    the body-axis model of ``pyanalysis.stability`` has no altitude state) and
+    the lateral states (decoupled in symmetric flight but for Earth-rotation
+    terms, ``info.lateral_coupling``), and converts exactly to (u, w, q, theta)::
+
+        x_uw = T x_va,   A_uwqt = T A_va T^-1,
+
+    ``T`` = :func:`va_to_body_jacobian` at the linearization point. The
+    transform is exact at an equilibrium (the term ``dT/dx * x_dot`` of the
+    chain rule vanishes there): linearize a trimmed state.
+
+    FGLinearization writes its trial states into the FDM's initial conditions
+    and leaves the FDM at its linearization point; the controls it does not
+    own (RPM, stick, nozzle, flaps, downwash schedule) are properties it never
+    writes, so every trial runs with the FDM's. Both are checked: the watched
+    properties before and after are compared (``info.changed``) and, with
+    ``state``, the state is re-applied (``info.restored``).
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        A P.1127 with an engine, from :func:`load_linearizable_fdm` (on the
+        project's FDM, which has none, FGLinearization would crash the process).
+    state : FlightState, optional
+        The state to linearize at, normally a :func:`level_trim`; applied
+        before and re-applied after. Without it the FDM is linearized where it
+        stands (sim time should be 0, as after ``apply_state``: at a later time
+        the downwash-lag term reads JSBSim's alphadot of the previous step).
+    downwash_lag : bool
+        JSBSim's A at sim time 0 is quasi-static: the tail's downwash-lag term
+        reads ``aero/alphadot-ic-rad_sec``, held by FGLinearization's trials, so
+        Z_wdot and M_wdot are absent. With ``downwash_lag=True`` (needs
+        ``state``) they are added exactly: with ``b`` =
+        d(x_va_dot)/d(alphadot-ic) (a central difference of the FDM's
+        accelerations; linear, since the tail lift is linear in it) and ``e``
+        the alpha row, ``x_dot = A x + b alpha_dot`` and ``alpha_dot = e x_dot``
+        give ``A_va = A + b (e A) / (1 - e b)``.
+
+    Returns
+    -------
+    A_uwqt : numpy.ndarray
+        (4, 4) with ``d/dt [u, w, q, theta] = A_uwqt @ [u, w, q, theta]``; u, w
+        in ft/s, q in rad/s, theta in rad.
+    info : LinearizationInfo
+        The (Vt, alpha, theta, q) block, the transform, the eigenvalues of both,
+        FGLinearization's full matrices and names, and the checks.
+
+    Raises
+    ------
+    pyanalysis.model.ModelError
+        If the FDM has no engine, or FGLinearization's states or units are not
+        the expected ones.
+    """
+    import jsbsim
+
+    if fdm.get_propulsion().get_num_engines() < 1:
+        raise ModelError("jsbsim.FGLinearization needs an engine 0 (it calls GetEngine(0)->GetThruster() and "
+                         "crashes without one) and the P.1127 has none: use "
+                         "pyanalysis.fglinearization.load_linearizable_fdm()")
+    if downwash_lag and state is None:
+        raise ModelError("downwash_lag=True needs the state (it is re-evaluated with alphadot perturbed)")
+    if state is not None:
+        apply_state(fdm, state)
+    before = _snapshot(fdm)
+
+    lin = jsbsim.FGLinearization(fdm)
+
+    after = _snapshot(fdm)
+    names, units = tuple(lin.x_names), tuple(lin.x_units)
+    missing = [n for n in (*LONGITUDINAL_STATES, "Alt") if n not in names]
+    if missing:
+        raise ModelError(f"FGLinearization has no state {missing}: its states are {names}")
+    for n in (*LONGITUDINAL_STATES, "Alt"):
+        if units[names.index(n)] != JSBSIM_UNITS[n]:
+            raise ModelError(f"FGLinearization's {n} is in {units[names.index(n)]}, expected {JSBSIM_UNITS[n]}")
+    A = np.array(lin.system_matrix, dtype=float)
+    B = np.array(lin.input_matrix, dtype=float)
+    ix = [names.index(n) for n in LONGITUDINAL_STATES]
+    ialt = names.index("Alt")
+    others = [i for i in range(len(names)) if i not in ix and i != ialt]
+    A_static = A[np.ix_(ix, ix)]
+    x0 = dict(zip(names, (float(v) for v in lin.x0)))
+
+    A_va = A_static.copy()
+    b = None
+    if downwash_lag:
+        b = _alphadot_column(fdm, state)
+        e = np.array([0.0, 1.0, 0.0, 0.0])
+        A_va = A_static + np.outer(b, e @ A_static) / (1.0 - e @ b)
+
+    restored = False
+    if state is not None:
+        apply_state(fdm, state)
+        restored = not _diff(before, _snapshot(fdm))
+
+    T = va_to_body_jacobian(x0["Vt"], x0["Alpha"])
+    A_uw = T @ A_va @ np.linalg.inv(T)
+    info = LinearizationInfo(
+        A_va=A_va,
+        A_va_static=A_static,
+        T=T,
+        eig=_sorted(np.linalg.eigvals(A_uw)),
+        eig_va=_sorted(np.linalg.eigvals(A_va)),
+        x0=x0,
+        x_names=names,
+        x_units=units,
+        u_names=tuple(lin.u_names),
+        u_units=tuple(lin.u_units),
+        A_full=A,
+        B_full=B,
+        alt_column=A[ix, ialt].copy(),
+        alt_row=A[ialt, ix].copy(),
+        lateral_coupling=float(np.max(np.abs(A[np.ix_(ix, others)]))) if others else 0.0,
+        alphadot_column=b,
+        changed=_diff(before, after),
+        restored=restored,
+        downwash_lag=downwash_lag,
+    )
+    return A_uw, info

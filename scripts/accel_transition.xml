@@ -1,0 +1,70 @@
+<?xml version="1.0"?>
+<runscript name="P1127 accelerating transition">
+ <description>
+  The accelerating transition of GAM/AE/68-11 (Sec. III, Appendix B): from the
+  hover at 500 ft the engine runs at 95 % RPM, the attitude hold keeps 6 deg,
+  and from the first time step the nozzles retract at 3.5 deg/s from the hover
+  angle (thrust vertical: 90 deg - attitude - engine offset) to 0 deg.
+  Run: jsbsim --root . --script scripts/accel_transition.xml
+  (JSBSim writes accel_transition.csv in the root folder). The transition/*
+  properties below are its parameters; scripts/accel_transition.py sets them.
+ </description>
+ <use aircraft="P1127" initialize="hover500"/>
+ <run start="0.0" end="30.0" dt="0.008333333333333333">
+  <property value="3.5">transition/nozzle-rate-dps</property>
+  <property value="95.0">transition/rpm-pct</property>
+  <property value="6.0">transition/theta-ref-deg</property>
+  <property value="-1.0">transition/nozzle-start-deg</property>
+  <event name="Start of the transition">
+   <description>Flaps 50, the transition RPM, attitude hold on; nozzles at the start angle
+    (the hover angle unless transition/nozzle-start-deg is set to 0 or more).</description>
+   <condition>simulation/sim-time-sec ge 0.0</condition>
+   <set name="fcs/flap-cmd-norm" value="1.0"/>
+   <set name="aero/downwash-schedule" value="0"/>
+   <set name="fcs/stick-cmd-in" value="-1.4"/>
+   <set name="fcs/rpm-cmd-pct"><function><property>transition/rpm-pct</property></function></set>
+   <set name="ap/theta-ref-deg"><function><property>transition/theta-ref-deg</property></function></set>
+   <set name="fcs/nozzle-cmd-deg">
+    <function>
+     <ifthen>
+      <ge><property>transition/nozzle-start-deg</property><value>0.0</value></ge>
+      <property>transition/nozzle-start-deg</property>
+      <difference>
+       <value>90.0</value>
+       <sum><property>transition/theta-ref-deg</property><property>propulsion/pegasus/engine-offset-deg</property></sum>
+      </difference>
+     </ifthen>
+    </function>
+   </set>
+   <set name="ap/attitude-hold-engage" value="1"/>
+  </event>
+  <event name="Nozzle retraction">
+   <condition>simulation/sim-time-sec gt 0.0</condition>
+   <set name="fcs/nozzle-rate-dps"><function><property>transition/nozzle-rate-dps</property></function></set>
+   <set name="fcs/nozzle-cmd-deg" value="0.0"/>
+  </event>
+  <event name="End of the transition">
+   <condition>fcs/nozzle-pos-deg le 0.0</condition>
+   <notify>
+    <property caption="V_kts">velocities/vtrue-kts</property>
+    <property caption="alpha_deg">aero/alpha-deg</property>
+    <property caption="theta_deg">attitude/theta-deg</property>
+    <property caption="h_ft">position/h-sl-ft</property>
+   </notify>
+  </event>
+ </run>
+ <output name="accel_transition.csv" type="CSV" rate="10">
+  <property caption="V_kts">velocities/vtrue-kts</property>
+  <property caption="alpha_deg">aero/alpha-deg</property>
+  <property caption="gamma_deg">flight-path/gamma-deg</property>
+  <property caption="theta_deg">attitude/theta-deg</property>
+  <property caption="nozzle_deg">fcs/nozzle-pos-deg</property>
+  <property caption="rpm_pct">propulsion/pegasus/rpm-pct</property>
+  <property caption="stick_in">fcs/stick-pos-in</property>
+  <property caption="tail_incidence_deg">fcs/tail-incidence-deg</property>
+  <property caption="rcs_moment_lbft">rcs/moment-lbft</property>
+  <property caption="thrust_cold_lbf">propulsion/pegasus/thrust-cold-lbf</property>
+  <property caption="thrust_hot_lbf">propulsion/pegasus/thrust-hot-lbf</property>
+  <property caption="h_ft">position/h-sl-ft</property>
+ </output>
+</runscript>
