@@ -28,7 +28,7 @@ DURATION_S = 30.0
 
 def p1127_hover():
     fdm = load_fdm()
-    hover = trim(fdm, FlightState(theta_deg=6.0, nozzle_deg=84.0, rpm_pct=91.0, stick_in=-1.4))
+    hover = trim(fdm, FlightState(theta_deg=6.0, nozzle_deg=84.0, rpm_pct=92.0, stick_in=-1.4))
     apply_state(fdm, replace(hover.state, attitude_hold=True, theta_ref_deg=6.0))
     return fdm
 

@@ -72,3 +72,34 @@ def write_csv(df: pd.DataFrame, path: Path | str, units: dict, title: str) -> Pa
             f.write(f"# {col}: {unit}\n")
         df.to_csv(f, index=False, float_format="%.6g")
     return path
+
+
+def hawker_siddeley_table() -> pd.DataFrame:
+    """Table I in the derivatives.csv contract: source hawker_siddeley, axes wind_ac
+    (Hawker Siddeley's own) and body_ac (the thesis's conversion); M_q = M'_q in both.
+    Derivatives Table I does not give are NaN."""
+    from .validation import load_table1
+    t = load_table1()
+    rows = []
+    for _, r in t.iterrows():
+        base = {"V_kts": r.V_kts, "alpha_deg": r.alpha_deg, "theta_deg": np.nan, "nozzle_deg": np.nan,
+                "source": "hawker_siddeley"}
+        for axes, suffix in (("wind_ac", "_w"), ("body_ac", "_b")):
+            vals = {k: float(r[k + suffix]) if k + suffix in t.columns else np.nan for k in DERIVATIVES}
+            vals["Mq"] = float(r.Mq_w)
+            rows.append({**base, "axes": axes, **vals})
+    return pd.DataFrame(rows, columns=list(UNITS))
+
+
+def table1_markdown(derivs: pd.DataFrame, names=("Xu", "Zw", "Mq", "Mu", "Mw")) -> str:
+    """A Markdown table: JSBSim and Hawker Siddeley, body axes at the a.c., at the Table I
+    speeds, from a derivatives.csv frame (JSBSim's point nearest each speed)."""
+    hs = derivs[(derivs["source"] == "hawker_siddeley") & (derivs["axes"] == "body_ac")]
+    js = derivs[(derivs["source"] == "jsbsim") & (derivs["axes"] == "body_ac")]
+    head = "| V kt | alpha deg JSBSim / HS | " + " | ".join(f"{k} JSBSim / HS" for k in names) + " |"
+    lines = [head, "|---" * (2 + len(names)) + "|"]
+    for _, h in hs.iterrows():
+        j = js.iloc[int(np.argmin(np.abs(js.V_kts.to_numpy() - h.V_kts)))]
+        cells = [f"{j[k]:.3g} / {h[k]:.3g}" for k in names]
+        lines.append(f"| {h.V_kts:.0f} | {j.alpha_deg:.1f} / {h.alpha_deg:g} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import os
 import sys
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -29,7 +29,7 @@ import pandas as pd
 from .closed_form import derivatives
 from .linearize import linearize
 from .model import KTS_TO_FPS, REPO_ROOT, AircraftData, FlightState, ModelError, aircraft_data, load_fdm
-from .stability import Derivatives, modes, roots
+from .stability import modes, roots
 from .trim import TrimError, state_at, trim
 
 __all__ = ["SamplePoint", "Transition", "fly_accelerating", "fly_steady", "TABLE1_SPEEDS_KTS", "Progress"]
@@ -154,7 +154,7 @@ def _linearize_point(fdm, d: AircraftData, state: FlightState, fglin: bool) -> S
     if fglin:
         from .fglinearization import jsbsim_longitudinal_A
         apply_state(fdm, state)
-        A, info = jsbsim_longitudinal_A(fdm)
+        A, info = jsbsim_longitudinal_A(fdm, state, downwash_lag=True)
         eig = np.sort_complex(np.linalg.eigvals(A))
         apply_state(fdm, state)
     return SamplePoint(V_kts=state.V_fps / KTS_TO_FPS, state=state, derivs=derivs, roots=rts, fglin=eig)

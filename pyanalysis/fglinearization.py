@@ -31,20 +31,29 @@ state and returns ``A, B, C, D`` of ``x_dot = A x + B u``, ``y = C x + D u``
 
 Two things the P.1127 needs before it can be linearized this way:
 
-* ``FGLinearization`` reads ``GetEngine(0)->GetThruster()`` unconditionally.
-  The P.1127 has no JSBSim engine (its Pegasus is a ``<system>`` with external
-  forces), so on the project's FDM the call dereferences an empty engine list
-  and **crashes the Python process** (segmentation fault).
-  :func:`load_linearizable_fdm` loads the P.1127 with one zero-power electric
-  engine and a ``direct`` thruster added, in a temporary aircraft directory;
-  it adds no force, moment or mass (``tests/test_fglinearization.py`` checks
-  that the two FDMs agree to round-off), and :func:`jsbsim_longitudinal_A`
-  refuses an FDM without an engine instead of crashing.
+* ``FGLinearization`` reads ``GetEngine(0)->GetThruster()`` unconditionally,
+  so a model with no JSBSim engine crashes the process (segmentation fault).
+  The P.1127's Pegasus is a ``<system>`` with external forces; the aircraft
+  therefore carries a zero-power placeholder engine 0
+  (``engine/placeholder-engine.xml``), which adds no force, moment or mass,
+  and :func:`jsbsim_longitudinal_A` refuses an FDM without an engine instead
+  of crashing.
 * The P.1127's downwash-lag term (tail lift with ``alphadot``) reads
   ``aero/alphadot-ic-rad_sec`` (0) at sim time 0, where every linearization
   point is evaluated, so JSBSim's ``A`` is the quasi-static one, without
   ``Z_wdot`` and ``M_wdot``. ``downwash_lag=True`` adds them exactly (see
   :func:`jsbsim_longitudinal_A`).
+
+One entry of JSBSim's A is not the FDM's derivative: d(alpha_dot)/dVt.
+FGStateSpace evaluates each trial with two runs and takes ``alpha_dot`` from
+FGAuxiliary, which computes it at the start of the second run from the first
+run's accelerations; in the first run the systems (JSBSim runs them before
+FGAuxiliary) still see the previous trial's ``velocities/vt-fps``, so the
+Pegasus thrust's speed dependence is missing from that entry, which is 10 %
+off at 100 kt (nozzle 60 deg), 0.6 % at 150 kt and 0.3 % at 200 kt. The
+other 15 entries equal central differences of the FDM's accelerations to
+1e-6 (``tests/test_fglinearization.py``). It moves the phugoid frequency by
+-7 % at 100 kt and by less than 0.4 % at 150 and 200 kt.
 
 The body-axis model of ``pyanalysis.stability`` has states (u, w, q, theta);
 :func:`jsbsim_longitudinal_A` converts JSBSim's (Vt, alpha, theta, q) block to
@@ -53,30 +62,36 @@ them by the exact similarity transform of the trim point.
 
 from __future__ import annotations
 
-import atexit
-import os
-import shutil
-import tempfile
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 
 import numpy as np
 from scipy.optimize import root
 
-from .model import AIRCRAFT, KTS_TO_FPS, REPO_ROOT, FlightState, ModelError, apply_state
+from .model import FlightState, ModelError, apply_state
 from .trim import CONTROL_LIMITS, RESIDUAL_UNITS, RESIDUALS, TrimError
 
 __all__ = [
+    "REFERENCE_NOZZLE_DEG",
     "LONGITUDINAL_STATES",
     "BODY_STATES",
     "JSBSIM_UNITS",
+    "ALPHADOT_IC",
     "LinearizationInfo",
-    "load_linearizable_fdm",
     "trim_residuals",
     "level_trim",
     "va_to_body_jacobian",
     "jsbsim_longitudinal_A",
 ]
+
+REFERENCE_NOZZLE_DEG = {100.0: 60.0, 150.0: 0.0, 200.0: 0.0}
+"""Nozzle angle [deg] of the reference level trims, by airspeed [kt] (flaps
+50 deg, 500 ft). At 100 kt the P.1127 cannot fly level with the nozzles aft:
+at 0 and 10 deg the only solutions have the wing stalled (alpha 40-80 deg,
+no wing lift) or the stick far beyond its travel. With the airfoils flying a
+level trim exists from a nozzle angle of 53.3 deg (alpha 11.97 deg, at the
+stall) up; 60 deg, the first multiple of 10, gives alpha 9.39 deg (2.6 deg
+from the stall) with the jets carrying about 57 % of the weight: a partly
+jet-borne point, not a wing-borne one."""
 
 LONGITUDINAL_STATES = ("Vt", "Alpha", "Theta", "Q")
 """FGLinearization's longitudinal states, in its order."""
@@ -109,94 +124,6 @@ _WATCH = (
 # ---------------------------------------------------------------------------
 # An FDM FGLinearization can work on
 # ---------------------------------------------------------------------------
-
-_NULL_ENGINE = """<?xml version="1.0"?>
-<!-- Zero-power engine: only so that jsbsim.FGLinearization finds an engine 0. -->
-<electric_engine name="fglinearization-null">
- <power unit="WATTS"> 0.0 </power>
-</electric_engine>
-"""
-
-_NULL_THRUSTER = """<?xml version="1.0"?>
-<!-- Thrust = the engine's power, 0. -->
-<direct name="fglinearization-null"/>
-"""
-
-_PROPULSION = """</external_reactions>
-
- <!-- Added by pyanalysis/fglinearization.py, not part of the model: a
-      zero-power engine, so that jsbsim.FGLinearization has an engine 0. -->
- <propulsion>
-  <engine file="fglinearization-null-engine">
-   <thruster file="fglinearization-null-thruster">
-    <location unit="IN"><x>0</x><y>0</y><z>0</z></location>
-    <orient unit="DEG"><pitch>0</pitch><roll>0</roll><yaw>0</yaw></orient>
-   </thruster>
-  </engine>
- </propulsion>
-"""
-
-_TMP: dict[str, Path] = {}
-
-
-def _null_engine_dirs(root: Path) -> tuple[Path, Path]:
-    """Aircraft and engine directories of the P.1127 plus a null engine (made once per process)."""
-    key = str(root)
-    if key not in _TMP:
-        tmp = Path(tempfile.mkdtemp(prefix="p1127-fglin-"))
-        atexit.register(shutil.rmtree, tmp, True)
-        src = (root / "aircraft" / AIRCRAFT / f"{AIRCRAFT}.xml").read_text()
-        if src.count("</external_reactions>") != 1 or "<propulsion" in src:
-            raise ModelError(f"cannot add a null engine to {AIRCRAFT}.xml: expected one </external_reactions> and no <propulsion>")
-        (tmp / "aircraft" / AIRCRAFT).mkdir(parents=True)
-        (tmp / "engine").mkdir()
-        (tmp / "aircraft" / AIRCRAFT / f"{AIRCRAFT}.xml").write_text(src.replace("</external_reactions>", _PROPULSION))
-        (tmp / "engine" / "fglinearization-null-engine.xml").write_text(_NULL_ENGINE)
-        (tmp / "engine" / "fglinearization-null-thruster.xml").write_text(_NULL_THRUSTER)
-        _TMP[key] = tmp
-    tmp = _TMP[key]
-    return tmp / "aircraft", tmp / "engine"
-
-
-def load_linearizable_fdm(root: Path | str = REPO_ROOT, dt: float = 1.0 / 120.0):
-    """Load the P.1127 with a zero-power engine, so that FGLinearization can run.
-
-    The aircraft file is the repository's ``aircraft/P1127/P1127.xml`` with a
-    ``<propulsion>`` element added after ``<external_reactions>``: one
-    ``electric_engine`` of 0 W driving a ``direct`` thruster (thrust = power =
-    0), no tanks, so no force, moment or mass. It is written to a temporary
-    directory (removed at exit); the systems (``systems/``, and through them
-    ``engine/Pegasus.xml``) are the repository's own, read in place.
-
-    Parameters
-    ----------
-    root : path
-        JSBSim root directory holding ``aircraft/``, ``engine/``, ``systems/``.
-    dt : float
-        Integration time step [s].
-
-    Returns
-    -------
-    jsbsim.FGFDMExec
-        Silent, at the default hover state of :class:`pyanalysis.model.FlightState`,
-        like :func:`pyanalysis.model.load_fdm`.
-    """
-    os.environ.setdefault("JSBSIM_DEBUG", "0")
-    import jsbsim
-
-    root = Path(root).resolve()
-    aircraft_dir, engine_dir = _null_engine_dirs(root)
-    fdm = jsbsim.FGFDMExec(str(root))
-    fdm.set_debug_level(0)
-    fdm.set_aircraft_path(str(aircraft_dir))
-    fdm.set_engine_path(str(engine_dir))
-    fdm.set_systems_path(str(root / "systems"))
-    if not fdm.load_model(AIRCRAFT):
-        raise ModelError(f"JSBSim could not load {AIRCRAFT} with a null engine from {aircraft_dir}")
-    fdm.set_dt(dt)
-    apply_state(fdm, FlightState())
-    return fdm
-
 
 # ---------------------------------------------------------------------------
 # Level-flight trim
@@ -234,7 +161,7 @@ def level_trim(fdm, V_kts: float, nozzle_deg: float = 0.0, h_ft: float = 500.0, 
     Parameters
     ----------
     fdm : jsbsim.FGFDMExec
-        A loaded P.1127 (:func:`pyanalysis.model.load_fdm` or :func:`load_linearizable_fdm`).
+        A loaded P.1127 (:func:`pyanalysis.model.load_fdm`).
     V_kts : float
         True airspeed [kt] (no wind).
     nozzle_deg : float
@@ -412,8 +339,8 @@ def _snapshot(fdm) -> dict:
     return {name: float(fdm[name]) for name in _WATCH}
 
 
-def _diff(a: dict, b: dict, rtol: float = 1e-9) -> dict:
-    return {k: (a[k], b[k]) for k in a if abs(a[k] - b[k]) > rtol * max(1.0, abs(a[k]))}
+def _diff(a: dict, b: dict, rtol: float = 1e-9, atol: float = 1e-6) -> dict:
+    return {k: (a[k], b[k]) for k in a if abs(a[k] - b[k]) > atol + rtol * abs(a[k])}
 
 
 def _va_derivatives(fdm) -> np.ndarray:
@@ -455,6 +382,10 @@ def jsbsim_longitudinal_A(fdm, state: FlightState | None = None, *, downwash_lag
     transform is exact at an equilibrium (the term ``dT/dx * x_dot`` of the
     chain rule vanishes there): linearize a trimmed state.
 
+    The block is JSBSim's as returned, with its one known error
+    (d(alpha_dot)/dVt lacks the thrust's speed dependence; see the module
+    docstring): it is a cross-check, not the project's linearization.
+
     FGLinearization writes its trial states into the FDM's initial conditions
     and leaves the FDM at its linearization point; the controls it does not
     own (RPM, stick, nozzle, flaps, downwash schedule) are properties it never
@@ -465,8 +396,8 @@ def jsbsim_longitudinal_A(fdm, state: FlightState | None = None, *, downwash_lag
     Parameters
     ----------
     fdm : jsbsim.FGFDMExec
-        A P.1127 with an engine, from :func:`load_linearizable_fdm` (on the
-        project's FDM, which has none, FGLinearization would crash the process).
+        A loaded P.1127 (:func:`pyanalysis.model.load_fdm`); it must have a JSBSim
+        engine 0, as the P.1127's placeholder is, or FGLinearization crashes.
     state : FlightState, optional
         The state to linearize at, normally a :func:`level_trim`; applied
         before and re-applied after. Without it the FDM is linearized where it
@@ -501,8 +432,7 @@ def jsbsim_longitudinal_A(fdm, state: FlightState | None = None, *, downwash_lag
 
     if fdm.get_propulsion().get_num_engines() < 1:
         raise ModelError("jsbsim.FGLinearization needs an engine 0 (it calls GetEngine(0)->GetThruster() and "
-                         "crashes without one) and the P.1127 has none: use "
-                         "pyanalysis.fglinearization.load_linearizable_fdm()")
+                         "crashes without one); this FDM has none")
     if downwash_lag and state is None:
         raise ModelError("downwash_lag=True needs the state (it is re-evaluated with alphadot perturbed)")
     if state is not None:

@@ -274,10 +274,12 @@ def aircraft_data(fdm) -> AircraftData:
 
 
 def xml_files(root: Path | str = REPO_ROOT) -> list[Path]:
-    """The model's XML files: the aircraft, its systems and the engine."""
+    """The model's XML files that hold its data: the aircraft, its systems and the
+    Pegasus system (engine/); not the zero-power placeholder engine and thruster."""
     root = Path(root)
     return sorted([root / "aircraft" / AIRCRAFT / f"{AIRCRAFT}.xml",
-                   *(root / "systems").glob("*.xml"), *(root / "engine").glob("*.xml")])
+                   *(root / "systems").glob("*.xml"),
+                   *(p for p in (root / "engine").glob("*.xml") if not p.name.startswith("placeholder"))])
 
 
 @lru_cache(maxsize=None)

@@ -108,11 +108,13 @@ def _with_station(d: AircraftData, key: str, x_in: float) -> AircraftData:
 
 
 ESTIMATES = {
-    "weight 11,400 lb": lambda d: _with_weight(d, d.weight_lbf - 1000.0),
-    "weight 13,400 lb": lambda d: _with_weight(d, d.weight_lbf + 1000.0),
-    "I_yy 20,100 (k_y 0.34 L/2)": lambda d: replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (0.34 / 0.36) ** 2),
-    "I_yy 25,100 (k_y 0.38 L/2)": lambda d: replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (0.38 / 0.36) ** 2),
+    "weight -1000 lb": lambda d: _with_weight(d, d.weight_lbf - 1000.0),
+    "weight +1000 lb": lambda d: _with_weight(d, d.weight_lbf + 1000.0),
+    "I_yy with k_y = 0.34 L/2": lambda d: replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (0.34 / 0.36) ** 2),
+    "I_yy with k_y = 0.38 L/2": lambda d: replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (0.38 / 0.36) ** 2),
     "hot thrust slope C5 = 0": lambda d: _with_prop(d, "propulsion/pegasus/thrust-hot-speed-slope-lbf_fps", 0.0),
+    "hot thrust slope C5 = 2.37 (least squares)": lambda d: _with_prop(
+        d, "propulsion/pegasus/thrust-hot-speed-slope-lbf_fps", 2.37),
     "nozzle spacing 40 in": lambda d: _with_nozzle_spacing(d, 40.0),
     "nozzle spacing 60 in": lambda d: _with_nozzle_spacing(d, 60.0),
     "intake 20 in further aft": lambda d: _with_station(d, "intake", d.stations_in["intake"] + 20.0),

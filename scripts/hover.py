@@ -26,7 +26,7 @@ def main(argv=None) -> int:
 
     fdm = load_fdm()
     try:
-        hover = trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=84.0, rpm_pct=91.0, stick_in=-1.4))
+        hover = trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=84.0, rpm_pct=92.0, stick_in=-1.4))
     except TrimError as e:
         print(f"hover: {e}", file=sys.stderr)
         return 1

@@ -101,7 +101,7 @@ tail ({b["tail"]:+.4f}) and the gain of gross thrust with speed ({thrust:+.4f}, 
 which the hot stream's estimated slope C5 gives {b["hot nozzles"]:+.4f}). The
 thrust-speed slope is the likeliest cause: with C5 = 0 X_u changes by up to
 {s.loc["hot thrust slope C5 = 0", "Xu"]:.0%}, and the weight estimate moves it
-by up to {max(s.loc["weight 11,400 lb", "Xu"], s.loc["weight 13,400 lb", "Xu"]):.0%}.
+by up to {max(s.loc["weight -1000 lb", "Xu"], s.loc["weight +1000 lb", "Xu"]):.0%}.
 The thesis's 16 % came with Hawker Siddeley's own thrust curves (Fig. 9, lost
 with its data cards); this model's hot-stream slope is inferred from the
 thesis's RPM law (Sec. III), which describes the total at constant thrust, not

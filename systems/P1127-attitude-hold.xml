@@ -5,8 +5,9 @@
   holds the attitude at theta_0 = 6 deg (Sec. III) with the stick, so through
   the same tailplane and puffer gearing as the pilot. PI on the attitude
   error plus pitch-rate damping; its output ap/stick-hold-in adds to the
-  pilot's stick. Gains are set for a closed-loop attitude response of about
-  2 rad/s with 0.7 damping in the hover at 95 % RPM (docs/data-provenance.md).
+  pilot's stick. Gains (docs/data-provenance.md): closed-loop pole pair about
+  1.5 rad/s, damping 0.8, from the hover to 200 kt; they hold the attitude
+  within 0.75 deg through the accelerating transition.
  </documentation>
 
  <property value="0">ap/attitude-hold-engage</property>

@@ -7,7 +7,7 @@ Each expected value is computed here from the thesis's printed statements
 import numpy as np
 import pytest
 
-from pyanalysis.model import KTS_TO_FPS, FlightState, apply_state
+from pyanalysis.model import FlightState, apply_state
 
 EXACT = 1e-9  # relative: same arithmetic on the same numbers, so round-off only
 

@@ -83,6 +83,7 @@ def test_moving_the_cg_moves_the_moment(fdm):
                                   "inertia/pointmass-location-X-inches[0]": 101.75})
     apply_state(fdm, base)
     m_base = fdm["moments/m-total-lbsft"]
+    W, x_cg = fdm["inertia/weight-lbs"], fdm["inertia/cg-x-in"]
     try:
         apply_state(fdm, moved)
         d_moved = aircraft_data(fdm)
@@ -90,8 +91,8 @@ def test_moving_the_cg_moves_the_moment(fdm):
         m_moved = fdm["moments/m-total-lbsft"]
     finally:
         apply_state(fdm, base)
-    # The CG moves aft by 40 * 500 / 12900 = 1.55 in; with about 12,000 lbf of
-    # force along z acting on the aircraft the moment must change by well over
-    # 1000 ft lbf, far above round-off.
-    assert d_moved.x_cg_in == pytest.approx(61.75 + 40 * 500 / 12900, abs=1e-9)
+    # The CG moves aft by 40 in x 500/(W + 500), about 1.5 in; with about
+    # 12,000 lbf of force along z acting on the aircraft the moment must change
+    # by well over 1000 ft lbf, far above round-off.
+    assert d_moved.x_cg_in == pytest.approx(x_cg + 40 * 500 / (W + 500), abs=1e-9)
     assert abs(m_moved - m_base) > 1000.0, (m_moved, m_base)

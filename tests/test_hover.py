@@ -13,7 +13,7 @@ from pyanalysis.trim import trim
 @pytest.fixture(scope="module")
 def hover(fdm):
     """Hover at 500 ft, attitude 6 deg, flaps 50: RPM, nozzle and stick for udot = wdot = qdot = 0."""
-    return trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=84.0, rpm_pct=91.0, stick_in=-1.4))
+    return trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=84.0, rpm_pct=92.0, stick_in=-1.4))
 
 
 def test_hover_trim_balances_weight_with_vertical_thrust(fdm, hover):

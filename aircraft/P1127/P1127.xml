@@ -67,17 +67,18 @@
   <documentation>
    Constant weight through the transition, as the thesis assumes
    ("The weight is assumed to be constant", Appendix B). Weight, inertia and
-   CG are estimates (docs/data-provenance.md): W at the low end of the quoted
-   XV-6A take-off range; I_yy from a radius of gyration of 0.36 L/2; CG at
+   CG are estimates (docs/data-provenance.md): W reconstructed from the
+   thesis's reported accelerating transition (alpha -5 deg at 30 kt, maximum
+   alpha 4.8 deg near 100 kt); I_yy from a radius of gyration of 0.36 L/2; CG at
    0.12 MAC, the middle of the thesis's 0.095-0.145 MAC range.
   </documentation>
-  <ixx unit="SLUG*FT2"> 3925 </ixx>
-  <iyy unit="SLUG*FT2"> 22550 </iyy>
-  <izz unit="SLUG*FT2"> 26475 </izz>
+  <ixx unit="SLUG*FT2"> 4120 </ixx>
+  <iyy unit="SLUG*FT2"> 23640 </iyy>
+  <izz unit="SLUG*FT2"> 27760 </izz>
   <ixy unit="SLUG*FT2"> 0 </ixy>
   <ixz unit="SLUG*FT2"> 0 </ixz>
   <iyz unit="SLUG*FT2"> 0 </iyz>
-  <emptywt unit="LBS"> 12400 </emptywt>
+  <emptywt unit="LBS"> 13000 </emptywt>
   <location name="CG" unit="IN">
    <x> 61.75 </x>
    <y> 0 </y>
@@ -279,6 +280,21 @@
    <direction> <x> 0 </x> <y> 0 </y> <z> -1 </z> </direction>
   </force>
  </external_reactions>
+
+ <propulsion>
+  <documentation>
+   No JSBSim engine makes the P.1127's thrust: the Pegasus streams are the
+   external forces above, computed by engine/Pegasus.xml. Engine 0 is a
+   zero-power placeholder (engine/placeholder-engine.xml), there because JSBSim
+   tools such as FGLinearization assume an engine 0 and crash without one.
+  </documentation>
+  <engine file="placeholder-engine">
+   <thruster file="placeholder-thruster">
+    <location unit="IN"> <x> 61.75 </x> <y> 0 </y> <z> 0 </z> </location>
+    <orient unit="DEG"> <pitch> 0 </pitch> <roll> 0 </roll> <yaw> 0 </yaw> </orient>
+   </thruster>
+  </engine>
+ </propulsion>
 
  <!-- Order matters: each system uses the outputs of those before it in the same frame. -->
  <system file="P1127-attitude-hold"/>

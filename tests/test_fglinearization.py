@@ -1,0 +1,290 @@
+"""JSBSim's own linearizer (jsbsim.FGLinearization) at level trims of 100, 150, 200 kt.
+
+An independent cross-check of the P.1127's longitudinal dynamics: the trims
+use JSBSim's accelerations, the linear model JSBSim's own numerical
+differentiation, converted to the body states (u, w, q, theta) of
+``pyanalysis.stability``. Trims: flaps 50 deg, 500 ft, level, nozzle angle
+``REFERENCE_NOZZLE_DEG`` (0 at 150 and 200 kt; 60 deg at 100 kt, where the
+aircraft cannot fly level with the nozzles aft).
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from pyanalysis.fglinearization import (
+    ALPHADOT_IC,
+    JSBSIM_UNITS,
+    LONGITUDINAL_STATES,
+    REFERENCE_NOZZLE_DEG,
+    jsbsim_longitudinal_A,
+    level_trim,
+    trim_residuals,
+)
+from pyanalysis.model import FlightState, apply_state, load_fdm
+from pyanalysis.trim import CONTROL_LIMITS, TrimError
+
+SPEEDS = (100.0, 150.0, 200.0)
+WING_BORNE = (150.0, 200.0)
+
+
+@pytest.fixture(scope="module")
+def lfdm():
+    return load_fdm()
+
+
+@pytest.fixture(scope="module")
+def plain_fdm():
+    return load_fdm()
+
+
+@pytest.fixture(scope="module")
+def trims(lfdm):
+    return {V: level_trim(lfdm, V, REFERENCE_NOZZLE_DEG[V]) for V in SPEEDS}
+
+
+@pytest.fixture(scope="module")
+def lins(lfdm, trims):
+    return {V: jsbsim_longitudinal_A(lfdm, s) for V, s in trims.items()}
+
+
+def _pairs(ev):
+    """Complex pairs (positive imaginary part), by ascending natural frequency."""
+    ev = np.asarray(ev)
+    assert np.all(np.abs(ev.imag) > 1e-6), f"not two complex pairs: {ev}"
+    up = sorted(ev[ev.imag > 0], key=abs)
+    assert len(up) == 2, f"not two complex pairs: {ev}"
+    return up
+
+
+def _va_dot(fdm):
+    u, w = fdm["velocities/u-fps"], fdm["velocities/w-fps"]
+    ud, wd = fdm["accelerations/udot-ft_sec2"], fdm["accelerations/wdot-ft_sec2"]
+    return np.array([(u * ud + w * wd) / math.hypot(u, w), (u * wd - w * ud) / (u * u + w * w),
+                     fdm["velocities/thetadot-rad_sec"], fdm["accelerations/qdot-rad_sec2"]])
+
+
+def _state_va(s, x, adot=0.0):
+    Vt, a, th, q = x
+    return FlightState(u_fps=Vt * math.cos(a), w_fps=Vt * math.sin(a), theta_deg=math.degrees(th), q_rad_sec=q,
+                       h_ft=s.h_ft, nozzle_deg=s.nozzle_deg, rpm_pct=s.rpm_pct, stick_in=s.stick_in, flaps=s.flaps,
+                       extra={ALPHADOT_IC: adot})
+
+
+def _x0(s):
+    return np.array([s.V_fps, s.alpha_rad, math.radians(s.theta_deg), s.q_rad_sec])
+
+
+# --- the FDM FGLinearization can run on --------------------------------------
+
+def test_placeholder_engine_adds_nothing(lfdm):
+    """The zero-power engine 0 makes no thrust and carries no mass."""
+    assert lfdm.get_propulsion().get_num_engines() == 1
+    assert lfdm["propulsion/engine/thrust-lbs"] == 0.0
+    assert lfdm["inertia/weight-lbs"] == pytest.approx(lfdm["inertia/empty-weight-lbs"], abs=1e-9)
+
+
+# --- (a) the trims ---------------------------------------------------------
+
+@pytest.mark.parametrize("V", SPEEDS)
+def test_level_trim(lfdm, plain_fdm, trims, V):
+    s = trims[V]
+    assert s.theta_deg == pytest.approx(math.degrees(s.alpha_rad), abs=1e-9)  # gamma = 0
+    assert s.V_fps == pytest.approx(V * 1.6878098571011957, rel=1e-12)
+    for f in (lfdm, plain_fdm):
+        assert np.max(np.abs(trim_residuals(f, s))) < 1e-6
+        assert f["aero/airfoils-flying"] == 1.0
+    for c in ("rpm_pct", "stick_in"):
+        lo, hi = CONTROL_LIMITS[c]
+        assert lo <= getattr(s, c) <= hi, c
+
+
+@pytest.mark.parametrize("nozzle_deg", [0.0, 10.0])
+def test_no_level_flight_at_100kt_with_nozzles_aft(lfdm, nozzle_deg):
+    """At 100 kt, 50 deg flaps, wing lift (C_Lmax 1.04 x qbar S = 6500 lbf) plus the
+    thrust's share at the stall cannot carry 12 400 lbf: no level trim."""
+    with pytest.raises(TrimError, match="no level trim"):
+        level_trim(lfdm, 100.0, nozzle_deg)
+
+
+# --- FGLinearization: API, units, what it leaves behind --------------------
+
+@pytest.mark.parametrize("V", SPEEDS)
+def test_fglinearization_states_units_point(lins, trims, V):
+    A, info = lins[V]
+    s = trims[V]
+    assert info.x_names[:4] == LONGITUDINAL_STATES and info.x_names[-1] == "Alt"
+    assert len(info.x_names) == 12 and info.u_names == ("ThtlCmd", "DaCmd", "DeCmd", "DrCmd")
+    for n in (*LONGITUDINAL_STATES, "Alt"):
+        assert info.x_units[info.x_names.index(n)] == JSBSIM_UNITS[n]
+    # The linearization point is the trim, in ft/s, rad, rad, rad/s, ft.
+    np.testing.assert_allclose([info.x0[n] for n in (*LONGITUDINAL_STATES, "Alt")],
+                               [*_x0(s), s.h_ft], rtol=1e-10, atol=1e-12)
+    # theta_dot = q; h_dot = Vt sin(theta - alpha): the units are as named.
+    np.testing.assert_allclose(info.A_va[2], [0, 0, 0, 1], atol=1e-9)
+    np.testing.assert_allclose(info.alt_row, [0, -s.V_fps, s.V_fps, 0], rtol=1e-9, atol=1e-6)
+    # Its inputs (throttle, aileron, elevator, rudder norms) do not reach the P.1127.
+    assert np.all(info.B_full[:4] == 0.0)
+    # Dropped couplings are small: altitude (density gradient), lateral and Earth rotation.
+    assert np.max(np.abs(info.alt_column)) < 2e-4
+    assert info.lateral_coupling < 1e-3
+
+
+@pytest.mark.parametrize("V", SPEEDS)
+def test_fglinearization_leaves_fdm_as_it_was(lins, V):
+    """Nothing watched (controls, nozzle, flaps, state, forces, accelerations, sim time)
+    differs after FGLinearization; re-applying the trim restores it."""
+    _, info = lins[V]
+    assert info.changed == {}
+    assert info.restored
+
+
+@pytest.mark.parametrize("V", SPEEDS)
+def test_fglinearization_against_direct_differences(lfdm, lins, trims, V):
+    """JSBSim's block equals central differences of the FDM's own accelerations at
+    the trim's RPM, stick, nozzle and flaps, but for d(alpha_dot)/dVt: FGStateSpace
+    takes alpha_dot from the first of its two runs, where the Pegasus system
+    (which JSBSim runs before FGAuxiliary) still sees the previous trial's airspeed,
+    so the thrust's speed dependence is missing from that one entry."""
+    s = trims[V]
+    _, info = lins[V]
+    x0 = _x0(s)
+    steps = (1e-2, 1e-5, 1e-5, 1e-5)
+    cols = []
+    for i, h in enumerate(steps):
+        e = np.eye(4)[i] * h
+        apply_state(lfdm, _state_va(s, x0 + e))
+        fp = _va_dot(lfdm)
+        apply_state(lfdm, _state_va(s, x0 - e))
+        cols.append((fp - _va_dot(lfdm)) / (2 * h))
+    A_fd = np.column_stack(cols)
+    scale = np.max(np.abs(A_fd), axis=1, keepdims=True)
+    err = np.abs(info.A_va - A_fd) / scale
+    err[1, 0] = 0.0
+    assert np.max(err) < 1e-6
+
+    def stale_alphadot(dV):
+        apply_state(lfdm, s)
+        Vt = s.V_fps + dV
+        lfdm["ic/u-fps"], lfdm["ic/w-fps"] = Vt * math.cos(s.alpha_rad), Vt * math.sin(s.alpha_rad)
+        lfdm.run_ic()
+        return lfdm["aero/alphadot-rad_sec"]
+
+    replica = (stale_alphadot(1e-2) - stale_alphadot(-1e-2)) / 2e-2
+    assert info.A_va[1, 0] == pytest.approx(replica, rel=1e-6)
+    apply_state(lfdm, s)
+
+
+# --- (b) the conversion to body states -------------------------------------
+
+@pytest.mark.parametrize("V", SPEEDS)
+def test_conversion_keeps_eigenvalues(lins, trims, V):
+    A, info = lins[V]
+    s = trims[V]
+    ev_uw = np.sort_complex(np.linalg.eigvals(A))
+    ev_va = np.sort_complex(np.linalg.eigvals(info.A_va))
+    assert np.all(np.abs(ev_uw - ev_va) <= 1e-9 * np.abs(ev_va))
+    # theta_dot = q in the body states too; the gravity terms are those of level flight.
+    np.testing.assert_allclose(A[3], [0, 0, 1, 0], atol=1e-12)
+    g_eff = -info.A_va[0, 2]                   # -dVt_dot/dtheta at gamma = 0: g plus F_I / m
+    th = math.radians(s.theta_deg)
+    assert A[0, 3] == pytest.approx(-g_eff * math.cos(th), rel=1e-6)
+    assert A[1, 3] == pytest.approx(-g_eff * math.sin(th), rel=1e-6)
+
+
+# --- (c) the modes ---------------------------------------------------------
+
+@pytest.mark.parametrize("V", SPEEDS)
+def test_two_stable_oscillations(lins, V):
+    """Classical structure at all three speeds: a short period and a phugoid, both
+    damped, well separated in frequency."""
+    _, info = lins[V]
+    ph, sp = _pairs(info.eig)
+    assert sp.real < 0 and ph.real < 0
+    assert abs(sp) > 5 * abs(ph)
+
+
+def _jet_lift_fraction(fdm, s):
+    """Share of the weight the jets carry: (T1 + T2) sin(thrust angle + theta) / W."""
+    apply_state(fdm, s)
+    T = fdm["propulsion/pegasus/thrust-cold-lbf"] + fdm["propulsion/pegasus/thrust-hot-lbf"]
+    return T * math.sin(fdm["propulsion/pegasus/thrust-angle-rad"] + math.radians(s.theta_deg)) / fdm["inertia/weight-lbs"]
+
+
+@pytest.mark.parametrize("V", WING_BORNE)
+def test_phugoid_lanchester(lfdm, lins, trims, V):
+    """Wing-borne (the jets carry < 10 % of the weight): the phugoid period is within
+    20 % of Lanchester's sqrt(2) pi V / g. Lanchester assumes lift = weight, L ~ V^2 at
+    constant alpha, no drag and no thrust change with speed; compressibility is nil
+    here, but drag (50 deg flaps), the thrust's speed slope and the change of alpha
+    move the period by a few to tens of per cent (7-11 % found)."""
+    s = trims[V]
+    _, info = lins[V]
+    assert _jet_lift_fraction(lfdm, s) < 0.1
+    ph, _ = _pairs(info.eig)
+    period = 2 * math.pi / ph.imag
+    g = -info.A_va[0, 2]
+    lanchester = math.sqrt(2) * math.pi * s.V_fps / g
+    assert period == pytest.approx(lanchester, rel=0.2)
+
+
+def test_phugoid_partly_jet_borne_100kt(lfdm, lins, trims):
+    """At 100 kt (nozzle 60 deg) the jets carry over half the weight, so Lanchester's
+    premise (the wing's lift, growing as V^2, carries it all) fails and the phugoid is
+    much slower than his period. The classical phugoid approximation with the model's
+    own speed stiffness Z_u in place of Lanchester's -2 g / V, omega^2 = -g Z_u / u0,
+    still gives it within 20 %."""
+    s = trims[100.0]
+    A, info = lins[100.0]
+    assert _jet_lift_fraction(lfdm, s) > 0.5
+    ph, _ = _pairs(info.eig)
+    period = 2 * math.pi / ph.imag
+    g = -info.A_va[0, 2]
+    assert period > 1.5 * math.sqrt(2) * math.pi * s.V_fps / g
+    u0 = s.u_fps
+    Zu = A[1, 0]
+    assert period == pytest.approx(2 * math.pi * math.sqrt(u0 / (-g * Zu)), rel=0.2)
+
+
+# --- the downwash lag JSBSim's linearization point leaves out ---------------
+
+@pytest.mark.parametrize("V", SPEEDS)
+def test_downwash_lag_is_the_fixed_point(lfdm, lins, trims, V):
+    """downwash_lag=True equals differences in which the alphadot fed to the tail is
+    the state's own alpha_dot (iterated to its fixed point); it adds short-period
+    damping (M_wdot) and leaves the phugoid nearly as it was."""
+    s = trims[V]
+    _, static = lins[V]
+    _, lag = jsbsim_longitudinal_A(lfdm, s, downwash_lag=True)
+    x0 = _x0(s)
+
+    def consistent(x):
+        adot = 0.0
+        for _ in range(8):
+            apply_state(lfdm, _state_va(s, x, adot))
+            xd = _va_dot(lfdm)
+            adot = xd[1]
+        return xd
+
+    # Only the alpha_dot feedback differs from the static block: difference it.
+    steps = (1e-2, 1e-5, 1e-5, 1e-5)
+    D = np.zeros((4, 4))
+    for i, h in enumerate(steps):
+        e = np.eye(4)[i] * h
+        fix = consistent(x0 + e) - consistent(x0 - e)
+        stat = []
+        for sign in (1, -1):
+            apply_state(lfdm, _state_va(s, x0 + sign * e))
+            stat.append(_va_dot(lfdm))
+        D[:, i] = (fix - (stat[0] - stat[1])) / (2 * h)
+    err = np.abs((lag.A_va - static.A_va) - D) / np.max(np.abs(lag.A_va), axis=1, keepdims=True)
+    assert np.max(err[:, 1:]) < 1e-6
+    # The Vt column inherits JSBSim's stale d(alpha_dot)/dVt (10 % off at 100 kt,
+    # see test_fglinearization_against_direct_differences) through the alpha_dot feedback.
+    assert np.max(err[:, 0]) < 1e-4
+    ph0, sp0 = _pairs(static.eig)
+    ph1, sp1 = _pairs(lag.eig)
+    assert sp1.real < sp0.real
+    assert ph1.imag == pytest.approx(ph0.imag, rel=0.01)
+    apply_state(lfdm, s)
