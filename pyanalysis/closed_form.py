@@ -71,7 +71,9 @@ def derivatives_from_model(fm: ForceModel, d: AircraftData, x_ref_in: float | No
     # alphadot = (u wdot - w udot)/V^2, so d(alphadot)/d(wdot) = cos(alpha)/V.
     tail = fm.component("tail")
     sat, cat = np.sin(fm.alpha_t), np.cos(fm.alpha_t)
-    LT_wdot = fm.LT_adot_V * ca
+    # At V = 0 the lag term, like the tail lift it belongs to, vanishes (rho V/2 alphadot
+    # with alphadot undefined): 0, as the FDM has it.
+    LT_wdot = fm.LT_adot_V * ca if fm.V > 0 else 0.0
     Zq, Zwdot = -cat * fm.LT_q, -cat * LT_wdot
     Mq = tail.arm_moment(sat * fm.LT_q, Zq, x_ref, z_ref)
     Mwdot = tail.arm_moment(sat * LT_wdot, Zwdot, x_ref, z_ref)

@@ -246,7 +246,25 @@ def fly_steady(dV_fps: float = 10.0, alpha_deg: float = 6.0, h_ft: float = 500.0
     d = aircraft_data(fdm)
     tr = Transition("nonaccelerating", pd.DataFrame())
     guess = dict(rpm_pct=90.0, nozzle_deg=90.0 - alpha_deg, stick_in=-1.4)
-    rows, nozzles = [], []
+    rows, nozzles, speeds = [], [], []
+
+    def add(t):
+        from .model import apply_state
+        s = t.state
+        apply_state(fdm, s)
+        row = _snapshot(fdm)
+        row["t_s"] = np.nan
+        row["trim_residual_max"] = float(np.max(np.abs(t.residuals)))
+        rows.append(row)
+        tr.points.append(_linearize_point(fdm, d, s, fglin=s.V_fps / KTS_TO_FPS > fglin_above_kts))
+
+    def trim_at(V, guess):
+        try:
+            t = trim(fdm, state_at(V, 0.0, alpha_deg, h_ft=h_ft, flaps=1.0, downwash_schedule=1, **guess))
+        except TrimError:
+            return None
+        return t if t.controls["nozzle_deg"] > 1e-6 else None
+
     for V in np.arange(0.0, V_max_fps + dV_fps / 2, dV_fps):
         # Wing-borne once the nozzle angle the trend asks for is below 0 deg: past
         # that speed no trim at this alpha exists (the lift alone exceeds the weight).
@@ -265,15 +283,29 @@ def fly_steady(dV_fps: float = 10.0, alpha_deg: float = 6.0, h_ft: float = 500.0
             break
         guess = t.controls
         nozzles.append(t.controls["nozzle_deg"])
-        s = t.state
-        from .model import apply_state
-        apply_state(fdm, s)
-        row = _snapshot(fdm)
-        row["t_s"] = np.nan
-        row["trim_residual_max"] = float(np.max(np.abs(t.residuals)))
-        rows.append(row)
-        tr.points.append(_linearize_point(fdm, d, s, fglin=s.V_fps / KTS_TO_FPS > fglin_above_kts))
+        speeds.append(V)
+        add(t)
     else:
         raise ModelError(f"the nozzles did not reach 0 deg by {V_max_fps:g} ft/s")
+    # The end of the transition: the speed at which the trimmed nozzle angle reaches
+    # 0 deg, by secant steps on the speed (a trim past it does not exist).
+    if len(nozzles) >= 2:
+        (V0, n0), (V1, n1) = (speeds[-2], nozzles[-2]), (speeds[-1], nozzles[-1])
+        last = None
+        for _ in range(20):
+            if n1 < 0.05:
+                break
+            Vt = V1 + 0.999 * n1 * (V1 - V0) / (n0 - n1)
+            t = trim_at(Vt, guess)
+            while t is None and Vt - V1 > 1e-3:
+                Vt = 0.5 * (V1 + Vt)
+                t = trim_at(Vt, guess)
+            if t is None:
+                break
+            guess = t.controls
+            (V0, n0), (V1, n1) = (V1, n1), (Vt, t.controls["nozzle_deg"])
+            last = t
+        if last is not None:
+            add(last)
     tr.timeseries = pd.DataFrame(rows)
     return tr

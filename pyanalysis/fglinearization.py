@@ -439,7 +439,13 @@ def jsbsim_longitudinal_A(fdm, state: FlightState | None = None, *, downwash_lag
         apply_state(fdm, state)
     before = _snapshot(fdm)
 
+    dt = fdm.get_delta_t()
     lin = jsbsim.FGLinearization(fdm)
+    if dt > 0 and fdm.get_delta_t() == 0:
+        # FGLinearization suspends integration (dt = 0) in nested calls and does
+        # not restore it, so resume_integration() would not either: without this
+        # the FDM would no longer advance in time.
+        fdm.set_dt(dt)
 
     after = _snapshot(fdm)
     names, units = tuple(lin.x_names), tuple(lin.x_units)

@@ -288,3 +288,11 @@ def test_downwash_lag_is_the_fixed_point(lfdm, lins, trims, V):
     assert sp1.real < sp0.real
     assert ph1.imag == pytest.approx(ph0.imag, rel=0.01)
     apply_state(lfdm, s)
+
+
+def test_fdm_still_advances_after_fglinearization(lfdm, trims):
+    """FGLinearization leaves JSBSim's integration suspended (dt = 0); the wrapper resumes it."""
+    jsbsim_longitudinal_A(lfdm, trims[150.0])
+    apply_state(lfdm, trims[150.0])
+    lfdm.run()
+    assert lfdm["simulation/sim-time-sec"] == pytest.approx(lfdm.get_delta_t()) and lfdm.get_delta_t() > 0

@@ -1,0 +1,157 @@
+"""The transitions in the JSBSim FDM: linearization against the closed form and
+FGLinearization, the linear model against the nonlinear response, trim residuals."""
+
+import math
+from dataclasses import asdict, replace
+
+import numpy as np
+import pytest
+from scipy.linalg import expm
+
+from pyanalysis.fdm_transitions import fly_accelerating, fly_steady
+from pyanalysis.fglinearization import REFERENCE_NOZZLE_DEG, jsbsim_longitudinal_A, level_trim
+from pyanalysis.linearize import linearize
+from pyanalysis.model import aircraft_data, apply_state, load_fdm
+from pyanalysis.stability import state_matrix
+
+NAMES = ("Xu", "Xw", "Zu", "Zw", "Zwdot", "Zq", "Mu", "Mw", "Mwdot", "Mq")
+# The issue's 2 %, with absolute floors below which a derivative is zero for the
+# purpose (both sides are then round-off, e.g. Z_q with the airfoils stalled):
+# 1e-6 1/s on X, Z; 1e-8 on M; far below any physical value here.
+RTOL, FLOOR = 0.02, {"X": 1e-6, "Z": 1e-6, "M": 1e-8}
+
+
+@pytest.fixture(scope="module")
+def accelerating():
+    return fly_accelerating(fglin_above_kts=1e9)  # FGLinearization is checked below, on trims
+
+
+@pytest.fixture(scope="module")
+def steady():
+    return fly_steady(fglin_above_kts=1e9)
+
+
+def _agree(point):
+    bad = []
+    for axes in ("body_cg", "body_ac"):
+        j, c = asdict(point.derivs[("jsbsim", axes)]), asdict(point.derivs[("closed_form", axes)])
+        for k in NAMES:
+            if abs(j[k] - c[k]) > RTOL * abs(c[k]) + FLOOR[k[0]]:
+                bad.append(f"{axes} {k}: JSBSim {j[k]:.5g}, closed form {c[k]:.5g}")
+    return bad
+
+
+@pytest.mark.parametrize("which", ["accelerating", "steady"])
+def test_jsbsim_and_closed_form_agree_along_the_transition(request, which):
+    """The closed form differentiates the same Section IV physics the FDM evaluates
+    (docs/errata.md E15-E21), so they agree to 2 % at every point, hover included
+    (there both take the forward branch of the thrust's |V| law)."""
+    tr = request.getfixturevalue(which)
+    assert len(tr.points) >= 5
+    bad = {f"{p.V_kts:.0f} kt": b for p in tr.points if (b := _agree(p))}
+    assert not bad, bad
+
+
+def test_steady_trim_residuals(steady):
+    """Every trim of the nonaccelerating transition, the hover included, leaves
+    |udot|, |wdot| < 1e-6 ft/s^2 and |qdot| < 1e-6 rad/s^2."""
+    ts = steady.timeseries
+    assert ts.V_kts.iloc[0] == 0.0
+    assert (ts.trim_residual_max < 1e-6).all(), ts.trim_residual_max.max()
+    assert ts.nozzle_deg.iloc[-1] < 0.05  # ends wing-borne: nozzles at 0 deg
+
+
+def test_accelerating_transition_holds_attitude_and_ends_wing_borne(accelerating):
+    """The script's pilot holds 6 deg (thesis Sec. III) within 1 deg while the nozzles move
+    and the transition ends with the nozzles at 0 deg after (84 deg)/(3.5 deg/s) = 24 s."""
+    ts = accelerating.timeseries
+    moving = ts[ts.nozzle_deg > 0]
+    assert np.max(np.abs(moving.theta_deg - 6.0)) < 1.0
+    assert ts.t_s.iloc[-1] == pytest.approx(24.0, abs=0.02)
+    assert ts.nozzle_deg.iloc[-1] == 0.0
+
+
+# --- against JSBSim's own linearizer and the nonlinear FDM, on level trims --------------
+
+@pytest.fixture(scope="module")
+def lfdm():
+    return load_fdm()
+
+
+@pytest.fixture(scope="module")
+def level(lfdm):
+    d = aircraft_data(lfdm)
+    out = {}
+    for V in (100.0, 150.0, 200.0):
+        s = level_trim(lfdm, V, REFERENCE_NOZZLE_DEG[V])
+        der = linearize(lfdm, s, d)
+        A = state_matrix(der, s.u_fps, s.w_fps, math.radians(s.theta_deg), g=lfdm["accelerations/gravity-ft_sec2"])
+        out[V] = (s, der, A)
+    return out
+
+
+def _pairs(ev):
+    ev = np.asarray(ev)
+    return sorted(ev[ev.imag > 0], key=abs)  # phugoid, short period
+
+
+STALE = pytest.mark.xfail(strict=True, reason=(
+    "JSBSim's FGLinearization takes d(alphadot)/dVt from a run in which the Pegasus thrust still has the previous "
+    "trial's airspeed (systems run before FGAuxiliary): 10 % off at 100 kt, where the jets carry over half the "
+    "weight; it moves the phugoid by 7 % (test_stale_alphadot_entry_explains_100kt)"))
+
+
+@pytest.mark.parametrize("V,mode", [(100.0, "short period"), pytest.param(100.0, "phugoid", marks=STALE),
+                                    (150.0, "short period"), (150.0, "phugoid"),
+                                    (200.0, "short period"), (200.0, "phugoid")])
+def test_eigenvalues_match_fglinearization(lfdm, level, V, mode):
+    """The project's linearization in the thesis's equations of motion and JSBSim's
+    FGLinearization (its A converted to (u, w, q, theta), with the downwash-lag terms it
+    cannot see added) give the same roots within 5 % (the issue's bar)."""
+    s, _, A = level[V]
+    Aj, _ = jsbsim_longitudinal_A(lfdm, s, downwash_lag=True)
+    i = 0 if mode == "phugoid" else 1
+    ours, theirs = _pairs(np.linalg.eigvals(A))[i], _pairs(np.linalg.eigvals(Aj))[i]
+    assert abs(ours - theirs) <= 0.05 * abs(theirs), f"{mode} at {V:.0f} kt: ours {ours:.4f}, FGLinearization {theirs:.4f}"
+
+
+def test_stale_alphadot_entry_explains_100kt(lfdm, level):
+    """At 100 kt, replacing FGLinearization's d(alphadot)/dVt by a central difference of the
+    FDM's own alphadot brings its phugoid within 1 % of the project's."""
+    s, der, _ = level[100.0]
+    _, info = jsbsim_longitudinal_A(lfdm, s, downwash_lag=False)
+    A = info.A_va_static.copy()
+    h = 1e-3
+
+    def adot(V):
+        apply_state(lfdm, replace(s, u_fps=V * math.cos(s.alpha_rad), w_fps=V * math.sin(s.alpha_rad)))
+        u, w = lfdm["velocities/u-fps"], lfdm["velocities/w-fps"]
+        return (u * lfdm["accelerations/wdot-ft_sec2"] - w * lfdm["accelerations/udot-ft_sec2"]) / (u * u + w * w)
+
+    own = (adot(s.V_fps + h) - adot(s.V_fps - h)) / (2 * h)
+    assert abs(A[1, 0] - own) > 0.05 * abs(own)  # the stale entry really is off
+    A[1, 0] = own
+    static = replace(der, Zwdot=0.0, Mwdot=0.0)  # FGLinearization's A has no downwash lag
+    ours = state_matrix(static, s.u_fps, s.w_fps, math.radians(s.theta_deg), g=lfdm["accelerations/gravity-ft_sec2"])
+    p_ours, p_fixed = _pairs(np.linalg.eigvals(ours))[0], _pairs(np.linalg.eigvals(A))[0]
+    assert abs(p_ours - p_fixed) <= 0.01 * abs(p_fixed), (p_ours, p_fixed)
+
+
+@pytest.mark.parametrize("V", [100.0, 150.0, 200.0])
+def test_linear_model_follows_nonlinear_response(lfdm, level, V):
+    """A 1 ft/s step in w from the level trim: over 2 s the linear model x(t) = expm(A t) x0
+    follows JSBSim's nonlinear response in w and q within 5 % of the peak response (the
+    issue's bar; what is left is the nonlinearity, X_q and F_I's attitude coupling, which the
+    thesis's equations of motion leave out)."""
+    s, _, A = level[V]
+    apply_state(lfdm, replace(s, w_fps=s.w_fps + 1.0))
+    t, w, q = [], [], []
+    while lfdm["simulation/sim-time-sec"] < 2.0:
+        lfdm.run()
+        t.append(lfdm["simulation/sim-time-sec"])
+        w.append(lfdm["velocities/w-fps"] - s.w_fps)
+        q.append(lfdm["velocities/q-rad_sec"])
+    lin = np.array([expm(A * ti) @ np.array([0.0, 1.0, 0.0, 0.0]) for ti in t])
+    w, q = np.array(w), np.array(q)
+    assert np.max(np.abs(lin[:, 1] - w)) <= 0.05 * np.max(np.abs(w))
+    assert np.max(np.abs(lin[:, 2] - q)) <= 0.05 * np.max(np.abs(q))
