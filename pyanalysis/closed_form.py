@@ -16,7 +16,7 @@ the thrust slopes dT1/dV and dT2/dV with their nozzle arms, the intake
 momentum w_a/g with its arm l_N + h, the flap moment M_0) and none is
 approximated: where the printed derivation drops a term or makes a
 small-angle step, or the Fortran differs from it, the decision is the exact
-derivative and the case is listed in ``docs/errata.md`` (E15-E21). Z_q, M_q,
+derivative and the case is listed in ``docs/errata.md`` (E15-E25). Z_q, M_q,
 Z_wdot and M_wdot are the tail's, as in the thesis.
 
 Units: Xu, Xw, Zu, Zw, Mq [1/s]; Zwdot [-]; Zq [ft/s per rad/s]; Mu, Mw

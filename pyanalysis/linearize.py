@@ -46,8 +46,9 @@ def body_forces(fdm, state: FlightState) -> np.ndarray:
 
 
 def evaluations_per_point() -> int:
-    """FDM evaluations (run_ic) one call of :func:`linearize` costs."""
-    return 2 * len(STEPS)
+    """FDM evaluations (run_ic) one call of :func:`linearize` costs: two per step
+    variable, and one to leave the FDM at the point."""
+    return 2 * len(STEPS) + 1
 
 
 def linearize(fdm, state: FlightState, d: AircraftData, x_ref_in: float | None = None,

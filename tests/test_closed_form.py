@@ -2,7 +2,7 @@
 
 The closed form (pyanalysis.closed_form) differentiates the thesis's force
 equations analytically and exactly (the small-angle steps and dropped terms of
-the printed derivation are corrected, docs/errata.md E15-E21), so it must
+the printed derivation are corrected, docs/errata.md E15-E25), so it must
 equal a central difference of the same equations to the difference's own
 error: steps of 1e-3 ft/s on tables that are piecewise linear (exact within a
 segment) and smooth trigonometry leave about 1e-7 relative; 1e-5 is the bar,

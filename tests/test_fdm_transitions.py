@@ -44,7 +44,7 @@ def _agree(point):
 @pytest.mark.parametrize("which", ["accelerating", "steady"])
 def test_jsbsim_and_closed_form_agree_along_the_transition(request, which):
     """The closed form differentiates the same Section IV physics the FDM evaluates
-    (docs/errata.md E15-E21), so they agree to 2 % at every point, hover included
+    (docs/errata.md E15-E25), so they agree to 2 % at every point, hover included
     (there both take the forward branch of the thrust's |V| law)."""
     tr = request.getfixturevalue(which)
     assert len(tr.points) >= 5
@@ -155,3 +155,16 @@ def test_linear_model_follows_nonlinear_response(lfdm, level, V):
     w, q = np.array(w), np.array(q)
     assert np.max(np.abs(lin[:, 1] - w)) <= 0.05 * np.max(np.abs(w))
     assert np.max(np.abs(lin[:, 2] - q)) <= 0.05 * np.max(np.abs(q))
+
+
+def test_readme_table1_is_current(accelerating):
+    """The README's comparison with Table I is generated from the flown transition's
+    derivatives (pyanalysis.export.table1_markdown): it must match the model as it is."""
+    import pandas as pd
+
+    from pyanalysis.export import hawker_siddeley_table, table1_markdown
+    from pyanalysis.model import REPO_ROOT
+    derivs = pd.concat([accelerating.derivative_table(), hawker_siddeley_table()], ignore_index=True)
+    text = (REPO_ROOT / "README.md").read_text()
+    block = text.split("<!-- table1:begin -->\n")[1].split("<!-- table1:end -->")[0].strip()
+    assert block == table1_markdown(derivs), "README.md's Table I comparison is stale: run scripts/accel_transition.py"

@@ -1,0 +1,79 @@
+"""The main job's wall time, and the cost of one linearization point beside FGLinearization's.
+
+Targets (transitions issue): ``python scripts/accel_transition.py`` under 10 s on a
+2-core machine. Prints the median of --repeat runs of the whole script (a fresh
+process each, figures included), and, at the 150 kt level trim, the FDM
+evaluations and seconds of one pyanalysis.linearize point beside one
+jsbsim.FGLinearization. Run: ``python benchmarks/bench_transition.py [--repeat N]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+
+def whole_script(repeat: int) -> list[float]:
+    times = []
+    for _ in range(repeat):
+        with tempfile.TemporaryDirectory() as out:
+            t0 = time.perf_counter()
+            subprocess.run([sys.executable, str(ROOT / "scripts" / "accel_transition.py"), "--out", out, "--quiet"],
+                           check=True, capture_output=True)
+            times.append(time.perf_counter() - t0)
+    return times
+
+
+def one_point(repeat: int) -> dict:
+    import jsbsim
+
+    from pyanalysis.fglinearization import level_trim
+    from pyanalysis.linearize import evaluations_per_point, linearize
+    from pyanalysis.model import aircraft_data, apply_state, load_fdm
+
+    fdm = load_fdm()
+    d = aircraft_data(fdm)
+    s = level_trim(fdm, 150.0, 0.0)
+    ours, theirs = [], []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        linearize(fdm, s, d)
+        ours.append(time.perf_counter() - t0)
+        apply_state(fdm, s)
+        dt = fdm.get_delta_t()
+        t0 = time.perf_counter()
+        jsbsim.FGLinearization(fdm)
+        theirs.append(time.perf_counter() - t0)
+        fdm.set_dt(dt)
+    # FGLinearization: 4th-order central differences in 12 states and 4 inputs, each
+    # trial an Initialize plus two runs (src/math/FGStateSpace.h).
+    return {"ours_s": statistics.median(ours), "ours_evals": evaluations_per_point(),
+            "fglin_s": statistics.median(theirs), "fglin_evals": 4 * (12 + 4)}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=3, help="runs of each measurement (default 3)")
+    args = ap.parse_args(argv)
+    if args.repeat < 1:
+        ap.error("--repeat must be at least 1")
+    t = whole_script(args.repeat)
+    print(f"python scripts/accel_transition.py: median {statistics.median(t):.2f} s over {args.repeat} runs "
+          f"(min {min(t):.2f}, max {max(t):.2f}; target < 10 s)")
+    p = one_point(max(args.repeat, 5))
+    print(f"one linearization point at 150 kt: pyanalysis.linearize {p['ours_s'] * 1e3:.2f} ms "
+          f"({p['ours_evals']} FDM evaluations); FGLinearization {p['fglin_s'] * 1e3:.2f} ms "
+          f"(about {p['fglin_evals']} trial states)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
