@@ -16,7 +16,8 @@ import pandas as pd
 from .axes import DERIVATIVES, body_to_wind
 from .transitions import TransitionPoint
 
-__all__ = ["UNITS", "ROOT_UNITS", "derivative_table", "root_table", "write_csv"]
+__all__ = ["UNITS", "ROOT_UNITS", "derivative_table", "root_table", "mode_rows", "write_csv", "hawker_siddeley_table",
+           "table1_markdown"]
 
 UNITS = {
     "V_kts": "kt", "alpha_deg": "deg", "theta_deg": "deg", "nozzle_deg": "deg",
@@ -49,16 +50,16 @@ def derivative_table(points: list[TransitionPoint], source: str = "closed_form")
     return pd.DataFrame(rows, columns=list(UNITS))
 
 
+def mode_rows(V_kts: float, source: str, mode_list) -> list[dict]:
+    """roots.csv rows of one point's modes: a complex pair is one mode, both roots listed."""
+    return [{"V_kts": V_kts, "source": source, "re": m.re, "im": im, "t_double_s": m.t_double_s,
+             "t_half_s": m.t_half_s, "period_s": m.period_s, "mode": m.label}
+            for m in mode_list for im in ((m.im, -m.im) if m.im else (0.0,))]
+
+
 def root_table(points: list[TransitionPoint], source: str = "closed_form") -> pd.DataFrame:
-    """Rows (point x root) of the stability roots about the CG; a complex pair is one
-    mode but both roots are listed."""
-    rows = []
-    for p in points:
-        for m in p.modes:
-            for im in ((m.im, -m.im) if m.im else (0.0,)):
-                rows.append({"V_kts": p.V_kts, "source": source, "re": m.re, "im": im,
-                             "t_double_s": m.t_double_s, "t_half_s": m.t_half_s, "period_s": m.period_s,
-                             "mode": m.label})
+    """Rows (point x root) of the stability roots about the CG of a thesis transition."""
+    rows = [row for p in points for row in mode_rows(p.V_kts, source, p.modes)]
     return pd.DataFrame(rows, columns=list(ROOT_UNITS))
 
 

@@ -109,19 +109,15 @@ class Transition:
     def root_table(self) -> pd.DataFrame:
         """roots.csv rows: one per root; sources jsbsim, closed_form and, where taken,
         fglinearization (JSBSim's own linearizer, as a cross-check)."""
+        from .export import ROOT_UNITS, mode_rows
         rows = []
         for p in self.points:
             sets = dict(p.roots)
             if p.fglin is not None:
                 sets["fglinearization"] = p.fglin
             for source, r in sets.items():
-                for m in modes(r):
-                    for im in ((m.im, -m.im) if m.im else (0.0,)):
-                        rows.append({"V_kts": p.V_kts, "source": source, "re": m.re, "im": im,
-                                     "t_double_s": m.t_double_s, "t_half_s": m.t_half_s,
-                                     "period_s": m.period_s, "mode": m.label})
-        return pd.DataFrame(rows, columns=["V_kts", "source", "re", "im", "t_double_s", "t_half_s", "period_s",
-                                           "mode"])
+                rows.extend(mode_rows(p.V_kts, source, modes(r)))
+        return pd.DataFrame(rows, columns=list(ROOT_UNITS))
 
 
 def _snapshot(fdm) -> dict:
