@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import os
 import sys
+import tempfile
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -189,12 +190,17 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
     os.environ.setdefault("JSBSIM_DEBUG", "0")
     fdm = jsbsim.FGFDMExec(str(root))
     fdm.set_debug_level(0)
-    if out_dir is not None:
-        Path(out_dir).mkdir(parents=True, exist_ok=True)
-        fdm.set_output_path(str(Path(out_dir).resolve()))
+    # JSBSim opens the script's output file when it loads the script: point it
+    # into out_dir, or into a scratch folder, never the working tree.
+    scratch = None
+    if out_dir is None:
+        scratch = tempfile.TemporaryDirectory(prefix="p1127-script-")
+        out_dir = scratch.name
+    Path(out_dir).mkdir(parents=True, exist_ok=True)
+    fdm.set_output_path(str(Path(out_dir).resolve()))
     if not fdm.load_script(str(root / "scripts" / "accel_transition.xml")):
         raise ModelError("JSBSim could not load scripts/accel_transition.xml")
-    if out_dir is None:
+    if scratch is not None:
         fdm.disable_output()
     fdm["transition/nozzle-rate-dps"] = rate_dps
     fdm["transition/rpm-pct"] = rpm_pct

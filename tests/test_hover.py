@@ -57,3 +57,33 @@ def test_hover_script_uses_the_current_trim(hover):
     assert typed["rpm-cmd-pct"] == pytest.approx(hover.controls["rpm_pct"], abs=1e-4)
     assert typed["nozzle-cmd-deg"] == pytest.approx(hover.controls["nozzle_deg"], abs=1e-3)
     assert typed["stick-cmd-in"] == pytest.approx(hover.controls["stick_in"], abs=1e-4)
+
+
+def test_trim_that_cannot_converge_names_residuals_and_limits(fdm):
+    """5000 lb of ballast puts the hover beyond the Pegasus's 100 % RPM (15,500 lbf at
+    V = 0, Sec. III's law): the trim must say so, with its residuals and the limit hit."""
+    from pyanalysis.trim import TrimError
+    heavy = FlightState(theta_deg=6.0, nozzle_deg=84.0, rpm_pct=95.0, stick_in=-1.4,
+                        extra={"inertia/pointmass-weight-lbs[0]": 5000.0})
+    try:
+        with pytest.raises(TrimError) as err:
+            trim(fdm, heavy)
+    finally:
+        apply_state(fdm, replace(heavy, extra={"inertia/pointmass-weight-lbs[0]": 0.0}))
+    text = str(err.value)
+    assert "wdot" in text and "ft/s^2" in text and "rpm_pct at max 100" in text, text
+
+
+def test_stands_on_its_gear_and_lifts_off(fdm):
+    """On the ground at idle thrust it settles on its undercarriage; at 100 % RPM with the
+    nozzles down it lifts off (Sec. III's law gives 15,500 lbf > 13,000 lb)."""
+    apply_state(fdm, FlightState(h_ft=5.0, theta_deg=0.0, nozzle_deg=90.0, rpm_pct=50.0))
+    while fdm["simulation/sim-time-sec"] < 5.0:
+        fdm.run()
+    h_ground = fdm["position/h-agl-ft"]
+    assert abs(fdm["velocities/h-dot-fps"]) < 0.01 and fdm["forces/fbz-gear-lbs"] < -0.9 * fdm["inertia/weight-lbs"]
+    fdm["fcs/rpm-cmd-pct"] = 100.0
+    t0 = fdm["simulation/sim-time-sec"]
+    while fdm["simulation/sim-time-sec"] < t0 + 3.0:
+        fdm.run()
+    assert fdm["position/h-agl-ft"] > h_ground + 5.0 and fdm["forces/fbz-gear-lbs"] == 0.0

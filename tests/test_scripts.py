@@ -1,0 +1,73 @@
+"""The command-line entry points: their outputs, and one-line errors for bad input."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from pyanalysis.model import REPO_ROOT
+
+SCRIPTS = REPO_ROOT / "scripts"
+
+
+def _run(*args, cwd=None):
+    return subprocess.run([sys.executable, *map(str, args)], capture_output=True, text=True, timeout=120, cwd=cwd)
+
+
+@pytest.mark.parametrize("script", ["accel_transition.py", "steady_transition.py", "export_derivatives.py",
+                                    "validate_table1.py", "hover.py"])
+def test_help(script):
+    out = _run(SCRIPTS / script, "--help")
+    assert out.returncode == 0 and "usage" in out.stdout.lower()
+
+
+@pytest.mark.parametrize("args", [
+    ("accel_transition.py", "--rate", "-1"),
+    ("accel_transition.py", "--nozzle0", "120"),
+    ("accel_transition.py", "--bogus"),
+    ("steady_transition.py", "--dv", "0"),
+    ("steady_transition.py", "--alpha", "30"),
+    ("export_derivatives.py", "--transition", "sideways", "--out", "x.csv"),
+    ("export_derivatives.py", "--transition", "accelerating"),
+], ids=lambda a: " ".join(a))
+def test_bad_arguments_give_one_line_and_exit_2(args, tmp_path):
+    out = _run(SCRIPTS / args[0], *args[1:], cwd=tmp_path)
+    assert out.returncode == 2, out.stderr
+    lines = [line for line in out.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and "error" in lines[0] and "Traceback" not in out.stderr, out.stderr
+
+
+def test_accel_transition_outputs(tmp_path):
+    """The main job's output contract (transitions issue): the three CSV files with their columns."""
+    out = _run(SCRIPTS / "accel_transition.py", "--out", tmp_path, "--no-figures", "--quiet")
+    assert out.returncode == 0, out.stderr
+    ts = pd.read_csv(tmp_path / "timeseries.csv", comment="#")
+    for col in ("t_s", "V_kts", "alpha_deg", "gamma_deg", "theta_deg", "nozzle_deg", "rpm_pct", "stick_in",
+                "tail_incidence_deg", "rcs_moment_lbft", "thrust_cold_lbf", "thrust_hot_lbf", "h_ft"):
+        assert col in ts.columns, col
+    d = pd.read_csv(tmp_path / "derivatives.csv", comment="#")
+    assert list(d.columns) == ["V_kts", "alpha_deg", "theta_deg", "nozzle_deg", "source", "axes", "Xu", "Xw", "Zu",
+                               "Zw", "Zwdot", "Zq", "Mu", "Mw", "Mwdot", "Mq"]
+    assert set(d["source"]) == {"jsbsim", "closed_form", "hawker_siddeley"}
+    assert set(d["axes"]) == {"body_cg", "body_ac", "wind_ac"}
+    r = pd.read_csv(tmp_path / "roots.csv", comment="#")
+    assert list(r.columns) == ["V_kts", "source", "re", "im", "t_double_s", "t_half_s", "period_s", "mode"]
+    assert "end of transition" in out.stdout and "every root stable from" in out.stdout
+
+
+def test_accel_transition_script_runs_in_the_cli(tmp_path):
+    """`jsbsim --root . --script scripts/accel_transition.xml` flies the transition to the end:
+    the nozzles reach 0 deg after (84 deg)/(3.5 deg/s) = 24 s."""
+    exe = shutil.which("jsbsim") or str(Path(sys.executable).with_name("jsbsim"))
+    if not Path(exe).exists():
+        pytest.skip("the jsbsim command-line program is not installed")
+    out = subprocess.run([exe, f"--root={REPO_ROOT}", f"--script={SCRIPTS / 'accel_transition.xml'}",
+                          f"--outputlogfile={tmp_path / 'acc.csv'}", "--nohighlight"],
+                         capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert "End of the transition" in out.stdout and "executed at time: 24.0" in out.stdout
+    log = pd.read_csv(tmp_path / "acc.csv")
+    assert log["nozzle_deg"].iloc[-1] == 0.0 and log["V_kts"].iloc[-1] > 150.0
