@@ -22,7 +22,7 @@
 
  <property value="6450.0">propulsion/pegasus/thrust-cold-ref-static-lbf</property>
  <property value="7500.0">propulsion/pegasus/thrust-hot-ref-static-lbf</property>
- <property value="3.439">propulsion/pegasus/thrust-hot-speed-slope-lbf_fps</property>
+ <property value="2.374">propulsion/pegasus/thrust-hot-speed-slope-lbf_fps</property>
  <property value="95.0">propulsion/pegasus/rpm-ref-pct</property>
  <property value="0.45">propulsion/pegasus/rpm-span-zero-thrust</property>
  <property value="0.0">propulsion/pegasus/engine-offset-deg</property>

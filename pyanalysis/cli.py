@@ -8,6 +8,7 @@ the model's range) exits 1 with one line naming it.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 
 from .model import ModelError
@@ -30,8 +31,8 @@ def positive(name: str):
             v = float(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}")
-        if not v > 0:
-            raise argparse.ArgumentTypeError(f"{name} must be positive, got {text}")
+        if not (v > 0 and math.isfinite(v)):
+            raise argparse.ArgumentTypeError(f"{name} must be a positive finite number, got {text}")
         return v
     return parse
 
@@ -42,6 +43,9 @@ def run(main, prog: str) -> int:
         return main()
     except (ModelError, TrimError) as e:
         print(f"{prog}: {e}", file=sys.stderr)
+        return 1
+    except OSError as e:  # an output folder that cannot be written, say
+        print(f"{prog}: {e.strerror or e}: {e.filename or ''}".rstrip(": "), file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         print(f"{prog}: interrupted", file=sys.stderr)

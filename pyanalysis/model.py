@@ -234,7 +234,7 @@ class AircraftData:
 _CONSTANTS = (
     "aero/a-wb-flaps0-per-rad", "aero/a-wb-flaps50-per-rad", "aero/cl0-flaps50",
     "aero/clmax-flaps0", "aero/clmax-flaps50", "aero/alpha-min-flaps50-rad",
-    "aero/alpha-max-flaps50-rad", "aero/dcd-min-flaps50", "aero/a-t-per-rad",
+    "aero/alpha-max-flaps50-rad", "aero/dcd-min-flaps50", "aero/cm-ac-flaps50", "aero/a-t-per-rad",
     "aero/downwash-eps-max-deg", "aero/downwash-deda-conventional",
     "propulsion/pegasus/thrust-cold-ref-static-lbf",
     "propulsion/pegasus/thrust-hot-ref-static-lbf",

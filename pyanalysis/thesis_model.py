@@ -158,8 +158,8 @@ def evaluate(state: FlightState, d: AircraftData, rho: float, alphadot: float = 
     C_D = table("aero/cd0-wb", V) + f * p("aero/dcd-min-flaps50") + flying * C_Di
     C_DV = table_slope("aero/cd0-wb", V)
     C_Da = flying * C_Dia
-    C_M = flying * f * table("aero/cm-flaps50", aw)
-    C_Ma = flying * f * deg * table_slope("aero/cm-flaps50", aw)
+    C_M = flying * f * p("aero/cm-ac-flaps50")
+    C_Ma = 0.0  # about the a.c. the flap moment does not vary with alpha (errata E8)
     wb = Component(
         "wing-body", d.x_ac_in, d.z_ac_in,
         X=qbar * S * (C_L * sa - C_D * ca), Z=-qbar * S * (C_L * ca + C_D * sa),

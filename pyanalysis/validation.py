@@ -26,7 +26,8 @@ from .model import REPO_ROOT, AircraftData, FlightState
 from .transitions import accelerating, isa_density, moment_trim_stick
 
 __all__ = ["TABLE1_PATH", "load_table1", "closed_form_at_table1", "ESTIMATES", "sensitivity", "report",
-           "TARGET", "COMPARED", "xu_breakdown"]
+           "TARGET", "COMPARED", "xu_breakdown", "section_vi_roots",
+           "mw_cg_near"]
 
 TABLE1_PATH = REPO_ROOT / "tests" / "data" / "table1_hawker_siddeley.csv"
 COMPARED = ("Xu", "Xw", "Zu", "Zw", "Mu", "Mw")
@@ -108,8 +109,10 @@ def _with_station(d: AircraftData, key: str, x_in: float) -> AircraftData:
 
 
 ESTIMATES = {
-    "weight -1000 lb": lambda d: _with_weight(d, d.weight_lbf - 1000.0),
-    "weight +1000 lb": lambda d: _with_weight(d, d.weight_lbf + 1000.0),
+    # +-500 lb: +1000 would put the weight above the 95 % hover limit (about 13,760 lb),
+    # where the accelerating transition cannot start from a hover.
+    "weight -500 lb": lambda d: _with_weight(d, d.weight_lbf - 500.0),
+    "weight +500 lb": lambda d: _with_weight(d, d.weight_lbf + 500.0),
     "I_yy with k_y = 0.34 L/2": lambda d: replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (0.34 / 0.36) ** 2),
     "I_yy with k_y = 0.38 L/2": lambda d: replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (0.38 / 0.36) ** 2),
     "hot thrust slope C5 = 0": lambda d: _with_prop(d, "propulsion/pegasus/thrust-hot-speed-slope-lbf_fps", 0.0),
@@ -178,3 +181,66 @@ def report(d: AircraftData) -> str:
         lines.append(f"| {label} | " + " | ".join(f"{v:.0%}" for v in row) + " |")
     sens_md = "\n".join(lines)
     return main, others, wind, sens_md
+
+
+def _worst(points, lo_kts, hi_kts):
+    """The fastest-growing unstable root over points in [lo, hi] kt: (t_double, V_kts, mode, period)."""
+    cands = [(m.t_double_s, p.V_kts, m.label, m.period_s) for p in points if lo_kts <= p.V_kts <= hi_kts
+             for m in p.modes if m.re > 0]
+    return min(cands, default=None)
+
+
+def section_vi_roots(d: AircraftData) -> str:
+    """Markdown: the thesis's Section VI statements on the stability roots beside this
+    model's, both transitions (the Appendix B and C ports, roots about the CG)."""
+    from .transitions import nonaccelerating
+    acc, non = accelerating(d), nonaccelerating(d)
+
+    def worst(points, lo, hi):
+        w = _worst(points, lo, hi)
+        if w is None:
+            return "every root stable"
+        t2, V, label, period = w
+        return f"{label}, time to double {t2:.2f} s at {V:.0f} kt" + (f", period {period:.1f} s" if period else "")
+
+    def stable_from(points):
+        bad = [p.V_kts for p in points if any(m.re > 0 for m in p.modes)]
+        later = [p.V_kts for p in points if not bad or p.V_kts > max(bad)]
+        return f"{min(later):.0f} kt" if later else "never"
+
+    def end(points):
+        m = {x.label: x for x in points[-1].modes}
+        if {"short period", "phugoid"} <= set(m):
+            sp, ph = m["short period"], m["phugoid"]
+            return (f"at {points[-1].V_kts:.0f} kt: short period {sp.period_s:.1f} s, half {sp.t_half_s:.2f} s; "
+                    f"phugoid {ph.period_s:.0f} s, half {ph.t_half_s:.0f} s")
+        return ", ".join(x.label for x in points[-1].modes)
+
+    hover = {m.label: m for m in acc[0].modes}
+    rows = [
+        ("accelerating, hover", "unstable real 6.5 s to double; unstable oscillatory 8 s",
+         f"unstable real {hover['unstable real'].t_double_s:.1f} s; unstable oscillatory "
+         f"{hover['unstable oscillatory'].t_double_s:.1f} s"),
+        ("accelerating, 0-30 kt", "unstable real root growing to 1.65 s at 30 kt", worst(acc, 0.5, 31.0)),
+        ("accelerating, 60-135 kt", "increasingly unstable to 110 kt: 2.5 s to double, period 21.8 s",
+         worst(acc, 60.0, 135.0)),
+        ("accelerating, stable from", "about 135 kt", stable_from(acc)),
+        ("accelerating, end", "short period about 2 s, half 0.7 s; phugoid about 55 s, half 23 s", end(acc)),
+        ("nonaccelerating, 0-25 kt", "increasingly unstable to 25 kt: 2.5 s to double", worst(non, 0.5, 26.0)),
+        ("nonaccelerating, 90-125 kt", "most unstable: about 1.5 s to double at 125 kt", worst(non, 90.0, 126.0)),
+        ("nonaccelerating, stable from", "about 160 kt", stable_from(non)),
+        ("nonaccelerating, end", "as the accelerating transition's end", end(non)),
+    ]
+    lines = ["| where | thesis (Sec. VI) | this model (thesis programs on its data) |", "|---|---|---|"]
+    lines += [f"| {a} | {b} | {c} |" for a, b, c in rows]
+    return "\n".join(lines)
+
+
+def mw_cg_near(d: AircraftData, V_kts: float = 110.0, cg_mac: float | None = None) -> float:
+    """M_w about the CG [1/(ft s)] on the accelerating transition at the point nearest
+    ``V_kts``; with ``cg_mac`` the CG moved to that fraction of the MAC (MAC 104.0 in,
+    its leading edge 49.27 in aft of the apex, docs/data-provenance.md)."""
+    if cg_mac is not None:
+        d = replace(d, x_cg_in=49.267 + cg_mac * d.c_bar_ft * 12.0)
+    p = min(accelerating(d), key=lambda q: abs(q.V_kts - V_kts))
+    return p.body_cg.Mw

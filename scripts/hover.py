@@ -5,31 +5,27 @@ Usage: python scripts/hover.py [--duration S] [--out DIR]
 
 from __future__ import annotations
 
-import argparse
 import sys
 from dataclasses import replace
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from pyanalysis.cli import OneLineParser, positive, run  # noqa: E402
 from pyanalysis.model import FlightState, apply_state, load_fdm  # noqa: E402
-from pyanalysis.trim import TrimError, trim  # noqa: E402
+from pyanalysis.trim import trim  # noqa: E402
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description="Trim the P.1127 in the hover and fly it with the attitude hold.")
-    ap.add_argument("--duration", type=float, default=30.0, help="flight time after the trim, s (default 30)")
-    ap.add_argument("--out", type=Path, default=Path("out/hover"), help="output folder (default out/hover)")
+    ap = OneLineParser(prog="hover.py", description="Trim the P.1127 in the hover and fly it with the attitude hold.")
+    ap.add_argument("--duration", type=positive("--duration"), default=30.0,
+                    help="flight time after the trim, s (default 30)")
+    ap.add_argument("--out", type=Path, default=Path("out/hover"),
+                    help="output folder, created if needed (default out/hover)")
     args = ap.parse_args(argv)
-    if not args.duration > 0:
-        ap.error("--duration must be positive")
 
     fdm = load_fdm()
-    try:
-        hover = trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=84.0, rpm_pct=92.0, stick_in=-1.4))
-    except TrimError as e:
-        print(f"hover: {e}", file=sys.stderr)
-        return 1
+    hover = trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=84.0, rpm_pct=92.0, stick_in=-1.4))
     c = hover.controls
     print(f"hover trim at 500 ft, attitude 6 deg: {c['rpm_pct']:.2f} % RPM, nozzles {c['nozzle_deg']:.2f} deg, "
           f"stick {c['stick_in']:+.3f} in (residuals {max(abs(hover.residuals)):.1e})")
@@ -50,4 +46,4 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(main, "hover.py"))

@@ -6,7 +6,6 @@ Every number in the page is computed here from the model and the transcribed tab
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -14,9 +13,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np  # noqa: E402
 
+from pyanalysis.cli import OneLineParser, run  # noqa: E402
 from pyanalysis.model import REPO_ROOT, aircraft_data, load_fdm  # noqa: E402
-from pyanalysis.validation import (TARGET, closed_form_at_table1, load_table1, report, sensitivity,  # noqa: E402
-                                   xu_breakdown)
+from pyanalysis.validation import (TARGET, closed_form_at_table1, load_table1, mw_cg_near, report,  # noqa: E402
+                                   section_vi_roots, sensitivity, xu_breakdown)
 
 
 def misses(d):
@@ -35,6 +35,7 @@ def page(d) -> str:
     ratio_mq = float(np.median(cf.Mq_b[1:] / t.Mq_w[1:]))
     xu_ratio = float(np.median(cf.Xu_b / t.Xu_b))
     b = xu_breakdown(d, 100)
+    mw110, mw110_aft = mw_cg_near(d), mw_cg_near(d, cg_mac=0.145)
     thrust = b["cold nozzles"] + b["hot nozzles"]
 
     def fmt_miss(k):
@@ -101,7 +102,7 @@ tail ({b["tail"]:+.4f}) and the gain of gross thrust with speed ({thrust:+.4f}, 
 which the hot stream's estimated slope C5 gives {b["hot nozzles"]:+.4f}). The
 thrust-speed slope is the likeliest cause: with C5 = 0 X_u changes by up to
 {s.loc["hot thrust slope C5 = 0", "Xu"]:.0%}, and the weight estimate moves it
-by up to {max(s.loc["weight -1000 lb", "Xu"], s.loc["weight +1000 lb", "Xu"]):.0%}.
+by up to {max(s.loc["weight -500 lb", "Xu"], s.loc["weight +500 lb", "Xu"]):.0%} for +-500 lb.
 The thesis's 16 % came with Hawker Siddeley's own thrust curves (Fig. 9, lost
 with its data cards); this model's hot-stream slope is inferred from the
 thesis's RPM law (Sec. III), which describes the total at constant thrust, not
@@ -127,6 +128,27 @@ figure is recorded, not tuned.
 slope and the intake momentum drag, which come from the thesis's Datcom and
 engine data directly.
 
+## Stability roots against Section VI
+
+The thesis's statements on the roots of its transitions, beside the roots of
+the same programs (Appendices B and C, ported) run on this model's data,
+about the CG. `tests/test_transitions.py` asserts the structure and the
+periods, and marks the two misses of severity as strict xfails.
+
+{section_vi_roots(d)}
+
+The shape agrees: the hover's three roots, an unstable oscillation near 110 kt
+with about the thesis's period, stability from about 125-135 kt, classical
+modes at the end. The severity does not: the oscillation near 110 kt doubles
+in several seconds, not 2.5 s, and the nonaccelerating transition is not
+unstable at 90-125 kt. Both are M_w about the CG, the derivative the thesis
+calls "the most important" (Sec. VI): here it is only slightly positive near
+110 kt ({mw110:+.4f} 1/(ft s)), since the CG lies 6 in ahead of the
+wing-body a.c. (CG estimate, 0.12 MAC) and the M_w at the a.c. is below Hawker
+Siddeley's (above); with the CG at the aft end of the thesis's range (0.145
+MAC) it would be {mw110_aft:+.4f}. The CG is not moved for that: nothing
+independent places it.
+
 ## The other derivatives against Section VI
 
 - X_u, Z_u, Z_w and M_q are negative and grow in magnitude with speed at every
@@ -145,7 +167,7 @@ engine data directly.
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description="Write docs/validation.md (closed form against Table I).")
+    ap = OneLineParser(prog="validate_table1.py", description="Write docs/validation.md (closed form against Table I).")
     ap.add_argument("--out", type=Path, default=REPO_ROOT / "docs" / "validation.md")
     args = ap.parse_args(argv)
     text = page(aircraft_data(load_fdm()))
@@ -156,4 +178,4 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(main, "validate_table1.py"))

@@ -13,6 +13,13 @@ Sign decisions (docs/errata.md, E1-E3): the intake momentum terms are written
 so that the intake drag opposes the airspeed (the Fortran's WDOT and UDOT,
 and the thesis's own derivatives -w_a/g); z is measured up for every height,
 so the tail-lift term of M is -L_T sin(alpha_t) z_T.
+
+What this checks, and what not: it is independent of JSBSim's bookkeeping
+(reference point, force stations, frames, the XML's function trees), but it
+makes the same modelling decisions as the model and pyanalysis.thesis_model
+(E1-E3, tail lift resolved with alpha_t as Sec. IV prints it (E30), the
+thesis's lag factor (E23)); those decisions are argued in docs/errata.md, not
+tested here.
 """
 
 from __future__ import annotations
@@ -83,7 +90,7 @@ def forces_and_moment(state: FlightState, d: AircraftData, rho: float, alphadot:
     C_L = flying * (cl0 + a_wb * alpha)
     C_Di = (1 - f) * _interp("aero/cdi-wb-flaps0", alpha_w_deg) + f * _interp("aero/cdi-wb-flaps50", alpha_w_deg)
     C_D = _interp("aero/cd0-wb", V) + f * p("aero/dcd-min-flaps50") + flying * C_Di
-    C_M = flying * f * _interp("aero/cm-flaps50", alpha_w_deg)
+    C_M = flying * f * p("aero/cm-ac-flaps50")
     L_WB = qbar * d.S_w_ft2 * C_L
     D_WB = qbar * d.S_w_ft2 * C_D
     M_0 = qbar * d.S_w_ft2 * d.c_bar_ft * C_M

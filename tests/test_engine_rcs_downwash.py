@@ -45,17 +45,29 @@ def _t1_appendix_b(V):
 
 
 def _c5_from_section_iii():
-    """C5, the hot-stream slope: Sec. III's constant-RPM total slope
-    0.08 T.95 / (0.45 x 423 ft/s) less the mean cold slope over the same 0-423 ft/s."""
-    return 0.08 * 13950 / (0.45 * 423) - (_t1_appendix_b(423) - 6450) / 423
+    """C5, the hot-stream slope: Sec. III's RPM law at constant RPM is a total gross thrust
+    13950 + s V, s = 0.08 T.95/(0.45 x 423 ft/s), over 0-250 kt; C5 makes the printed cold
+    stream plus a linear hot stream fit it by least squares over 0-423 ft/s (both equal
+    13950 lbf at V = 0), i.e. C5 = s - (integral of dT1 V dV)/(integral of V^2 dV)."""
+    s = 0.08 * 13950 / (0.45 * 423)
+    V = np.linspace(0.0, 423.0, 42301)
+    dT1 = np.array([_t1_appendix_b(v) - 6450 for v in V])
+    return s - np.sum(dT1 * V) / np.sum(V * V)
+
+
+def test_hot_stream_rises_more_slowly_than_the_cold():
+    """Sec. III: "the low pressure, cold jet, thrust, although less at zero velocity, increases
+    more rapidly with speed than does the hot jet thrust": over the range of the RPM law
+    (0-250 kt) the cold stream gains more than the hot one."""
+    assert _t1_appendix_b(423) - 6450 > _c5_from_section_iii() * 423
 
 
 @pytest.mark.parametrize("V_fps", [0, 50, 100, 150, 200, 250, 300, 350])
 def test_thrust_against_speed_at_95pct(fdm, V_fps):
     apply_state(fdm, FlightState(u_fps=float(V_fps), nozzle_deg=0.0, stick_in=-1.4, rpm_pct=95.0))
     assert fdm["propulsion/pegasus/thrust-cold-lbf"] == pytest.approx(_t1_appendix_b(V_fps), rel=EXACT)
-    # The model's C5 is the Sec. III estimate rounded to 4 figures (3.439): 0.001 lbf/(ft/s) at most
-    # 0.35 lbf at 350 ft/s, so 0.05 lbf per 100 ft/s bounds it.
+    # The model's C5 is the Sec. III estimate rounded to 4 figures (2.374): 0.0005 lbf/(ft/s),
+    # at most 0.2 lbf at 350 ft/s, so 0.05 lbf per 100 ft/s bounds it.
     assert fdm["propulsion/pegasus/thrust-hot-lbf"] == pytest.approx(
         7500 + _c5_from_section_iii() * V_fps, abs=0.05 * (1 + V_fps / 100))
 

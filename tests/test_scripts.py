@@ -32,12 +32,23 @@ def test_help(script):
     ("steady_transition.py", "--alpha", "30"),
     ("export_derivatives.py", "--transition", "sideways", "--out", "x.csv"),
     ("export_derivatives.py", "--transition", "accelerating"),
+    ("steady_transition.py", "--dv", "inf"),
+    ("hover.py", "--duration", "-5"),
+    ("validate_table1.py", "--bogus"),
 ], ids=lambda a: " ".join(a))
 def test_bad_arguments_give_one_line_and_exit_2(args, tmp_path):
     out = _run(SCRIPTS / args[0], *args[1:], cwd=tmp_path)
     assert out.returncode == 2, out.stderr
     lines = [line for line in out.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and "error" in lines[0] and "Traceback" not in out.stderr, out.stderr
+
+
+def test_unwritable_output_gives_one_line_and_exit_1(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    out = _run(SCRIPTS / "hover.py", "--out", blocker / "sub", "--duration", "0.1", cwd=tmp_path)
+    assert out.returncode == 1 and "Traceback" not in out.stderr, out.stderr
+    assert len([line for line in out.stderr.splitlines() if line.strip()]) == 1, out.stderr
 
 
 def test_accel_transition_outputs(tmp_path):

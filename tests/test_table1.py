@@ -27,13 +27,12 @@ TABLE = load_table1()
 TOL = {"Xu": 0.20, "Zw": 0.20, "Mq": 0.20}
 HS_COLUMN = {"Xu": "Xu_b", "Zw": "Zw_b", "Mq": "Mq_w"}  # Table I prints no body M_q; M_q = M'_q
 
-X_U_CAUSE = ("X_u about 0.65 of Hawker Siddeley's: the gross-thrust gain with speed, with the estimated "
+X_U_CAUSE = ("X_u about 0.7 of Hawker Siddeley's: the gross-thrust gain with speed, with the estimated "
              "hot-stream slope C5, offsets the intake momentum drag (docs/validation.md)")
 M_Q_CAUSE = ("M_q about 1.6 times Hawker Siddeley's: S_T a_T l_t^2 / I_yy of the estimated inertia and "
              "tail geometry; no plausible single estimate explains it (docs/validation.md)")
 KNOWN_MISSES = {
-    ("Xu", 50): X_U_CAUSE, ("Xu", 75): X_U_CAUSE, ("Xu", 100): X_U_CAUSE, ("Xu", 125): X_U_CAUSE,
-    ("Xu", 150): X_U_CAUSE,
+    ("Xu", 50): X_U_CAUSE, ("Xu", 75): X_U_CAUSE, ("Xu", 100): X_U_CAUSE, ("Xu", 150): X_U_CAUSE,
     ("Xu", 175): X_U_CAUSE, ("Xu", 200): X_U_CAUSE,
     ("Mq", 50): "Table I's M'q = -0.96 at 50 kt breaks the trend of the other rows: an OCR error (flagged in the CSV)",
     ("Mq", 75): M_Q_CAUSE, ("Mq", 100): M_Q_CAUSE, ("Mq", 125): M_Q_CAUSE, ("Mq", 150): M_Q_CAUSE,
@@ -60,6 +59,17 @@ def test_against_hawker_siddeley(ours, name, V):
     got = float(ours.loc[ours.V_kts == V, f"{name}_b"].iloc[0])
     err = (got - hs) / abs(hs)
     assert abs(err) <= TOL[name], f"{name} at {V} kt: computed {got:.4g}, Hawker Siddeley {hs:.4g}, error {err:+.1%}"
+
+
+def test_misses_stay_within_their_explained_size(ours):
+    """The known misses are of a size the causes found account for (docs/validation.md):
+    X_u no smaller than 0.55 of Hawker Siddeley's (C5 = 0 alone moves it by about 15 %),
+    M_q no larger than 2 times (75-200 kt; 50 kt's -0.96 is an OCR error). A larger miss
+    would be a new error, not these."""
+    xu = (ours.Xu_b / TABLE.Xu_b).to_numpy()
+    mq = (ours.Mq_b / TABLE.Mq_w).to_numpy()[1:]
+    assert np.all(xu > 0.55), xu
+    assert np.all(mq < 2.0), mq
 
 
 def _b(ours, name):

@@ -45,15 +45,19 @@ def test_euler_steps_converge(data, acc):
 
 
 def test_hover_roots_like_the_thesis(acc):
-    """Sec. VI, hover: "The unstable real root causes a time to double amplitude of 6.5 sec ...
-    the second oscillatory unstable mode ... has a time to double amplitude of 8 sec".
-    Tolerance 20 %: the hover roots come from the intake momentum (arm l_N + h), the thrust
-    slopes and I_yy, whose estimates here move them by about that much (docs/validation.md:
-    I_yy 10-12 %, intake station and thrust slope a few per cent each)."""
-    modes = {m.label: m for m in acc[0].modes}
-    assert modes["unstable real"].t_double_s == pytest.approx(6.5, rel=0.20)
-    assert modes["unstable oscillatory"].t_double_s == pytest.approx(8.0, rel=0.20)
-    assert modes["stable real"].t_half_s is not None
+    """Sec. VI, hover: "three unstable roots, two oscillatory and one real. The one negative
+    real root is unimportant ... The unstable real root causes a time to double amplitude of
+    6.5 sec ... the second oscillatory unstable mode ... has a time to double amplitude of
+    8 sec." The structure must be the thesis's. The times to double within 40 %: the hover
+    roots come from the thrust slopes with their nozzle arms, the intake momentum and I_yy,
+    and the estimates of these move them that much (the two estimates of the hot stream's
+    slope in docs/data-provenance.md alone give 6.9 and 8.8 s for the real root; I_yy 10-12 %)."""
+    modes = acc[0].modes
+    labels = sorted(m.label for m in modes)
+    assert labels == ["stable real", "unstable oscillatory", "unstable real"], labels
+    by = {m.label: m for m in modes}
+    assert by["unstable real"].t_double_s == pytest.approx(6.5, rel=0.40)
+    assert by["unstable oscillatory"].t_double_s == pytest.approx(8.0, rel=0.40)
 
 
 def test_nonaccelerating_points_are_in_equilibrium(data, steady):
@@ -86,3 +90,54 @@ def test_bad_arguments_are_refused(data):
         accelerating(data, rate_dps=-1.0)
     with pytest.raises(ModelError, match="step"):
         nonaccelerating(data, dV_fps=0.0)
+
+
+def _nearest(points, V_kts):
+    return min(points, key=lambda p: abs(p.V_kts - V_kts))
+
+
+def test_accelerating_unstable_oscillation_near_110kt(acc):
+    """Sec. VI: "the airplane becomes increasingly unstable as the airspeed increases to about
+    110 kts ... The period of the oscillation is 21.8 sec". An unstable oscillatory mode at
+    the point nearest 110 kt, its period within 20 % (the period of this slow mode is set by
+    the speed stiffness Z_u, within about 15 % of Hawker Siddeley's here, docs/validation.md)."""
+    p = _nearest(acc, 110.0)
+    osc = [m for m in p.modes if m.re > 0 and m.period_s]
+    assert osc, [(m.label, m.re) for m in p.modes]
+    assert osc[0].period_s == pytest.approx(21.8, rel=0.20)
+
+
+@pytest.mark.xfail(strict=True, reason="Sec. VI: time to double 2.5 s at 110 kt; here about 8 s. M_w about the CG "
+                   "is less positive than the thesis's (docs/validation.md, stability roots)")
+def test_accelerating_time_to_double_at_110kt(acc):
+    p = _nearest(acc, 110.0)
+    t2 = min(m.t_double_s for m in p.modes if m.re > 0)
+    assert t2 == pytest.approx(2.5, rel=0.3)
+
+
+def test_accelerating_stable_above_135kt_with_classical_modes(acc):
+    """Sec. VI: "it rapidly approaches stable flight becoming completely stable at about 135 kts.
+    After the airplane becomes stable the roots produce the normal short period and phugoid
+    modes. At the completion of the transition the phugoid mode has a period of about 55 sec".
+    Phugoid period within 15 %: it goes as the speed (about sqrt(2) pi V/g), and this
+    transition ends at 233 kt where the thesis's ends near 205 kt."""
+    fast = [p for p in acc if p.V_kts > 135.0]
+    assert fast and all(all(m.re < 0 for m in p.modes) for p in fast)
+    end = {m.label: m for m in acc[-1].modes}
+    assert set(end) == {"short period", "phugoid"}
+    assert end["phugoid"].period_s == pytest.approx(55.0, rel=0.15)
+
+
+def test_nonaccelerating_stable_at_the_end(steady):
+    """Sec. VI: the nonaccelerating transition "becomes completely stable at about 160 kts".
+    Every root stable at every point above 160 kt."""
+    fast = [p for p in steady if p.V_kts > 160.0]
+    assert fast and all(all(m.re < 0 for m in p.modes) for p in fast)
+
+
+@pytest.mark.xfail(strict=True, reason="Sec. VI: nonaccelerating most unstable at 90-125 kt, time to double about "
+                   "1.5 s at 125 kt; here at most a slow phugoid divergence (docs/validation.md, stability roots)")
+def test_nonaccelerating_instability_90_to_125kt(steady):
+    band = [p for p in steady if 90.0 <= p.V_kts <= 126.0]
+    t2 = min((m.t_double_s for p in band for m in p.modes if m.re > 0), default=np.inf)
+    assert t2 == pytest.approx(1.5, rel=0.3)

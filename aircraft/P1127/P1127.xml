@@ -323,6 +323,7 @@
   <property value="-0.1395">aero/alpha-min-flaps50-rad</property>
   <property value="0.2090">aero/alpha-max-flaps50-rad</property>
   <property value="0.060">aero/dcd-min-flaps50</property>
+  <property value="-0.0753">aero/cm-ac-flaps50</property>
   <property value="3.26">aero/a-t-per-rad</property>
   <property value="10.0">aero/downwash-eps-max-deg</property>
   <property value="0.39">aero/downwash-deda-conventional</property>
@@ -520,25 +521,12 @@
    </sum>
   </function>
 
-  <function name="aero/cm-flaps50">
-   <description>Pitching-moment coefficient of the 50 deg flaps, C_Mac, against wing alpha (deg): Table A-4, column C_Mc/4 (held at the end values outside the table)</description>
-   <table>
-    <independentVar lookup="row">aero/alpha-wing-deg</independentVar>
-    <tableData>
-      0   -0.0565
-      3   -0.066
-      7   -0.0753
-     19   -0.0753
-    </tableData>
-   </table>
-  </function>
-
   <function name="aero/cm-ac">
-   <description>C_Mac about the wing-body aerodynamic centre: 0 flaps up (symmetric section), Table A-4 flaps 50; 0 stalled (Sec. III)</description>
+   <description>C_Mac, the pitching moment of the 50 deg flaps about the wing-body aerodynamic centre: -0.0753, Table A-4's C_Mc/4 in the linear range (alpha_w 7 deg and above) and the Fortran's CMO; about the a.c. it does not vary with alpha, by the a.c.'s definition (docs/errata.md E8). 0 flaps up (symmetric section, Sec. III); 0 stalled.</description>
    <product>
     <property>aero/airfoils-flying</property>
     <property>fcs/flap-pos-norm</property>
-    <property>aero/cm-flaps50</property>
+    <property>aero/cm-ac-flaps50</property>
    </product>
   </function>
 
