@@ -29,7 +29,8 @@ import pandas as pd
 
 from .closed_form import derivatives
 from .linearize import linearize
-from .model import KTS_TO_FPS, REPO_ROOT, AircraftData, FlightState, ModelError, aircraft_data, load_fdm
+from .model import (KTS_TO_FPS, NOZZLE_RANGE_DEG, REPO_ROOT, AircraftData, FlightState, ModelError, aircraft_data,
+                    load_fdm)
 from .stability import modes, roots
 from .trim import TrimError, state_at, trim
 
@@ -131,7 +132,7 @@ def _state_of(fdm) -> FlightState:
     """The FDM's current state as a FlightState with the controls frozen (q = 0: quasi-steady)."""
     return FlightState(u_fps=fdm["velocities/u-aero-fps"], w_fps=fdm["velocities/w-aero-fps"],
                        theta_deg=fdm["attitude/theta-deg"], q_rad_sec=0.0, h_ft=fdm["position/h-sl-ft"],
-                       nozzle_deg=float(np.clip(fdm["fcs/nozzle-pos-deg"], 0.0, 98.5)),
+                       nozzle_deg=float(np.clip(fdm["fcs/nozzle-pos-deg"], *NOZZLE_RANGE_DEG)),
                        stick_in=fdm["fcs/stick-pos-in"], rpm_pct=fdm["fcs/rpm-cmd-pct"],
                        flaps=fdm["fcs/flap-cmd-norm"], downwash_schedule=int(round(fdm["aero/downwash-schedule"])))
 
@@ -185,8 +186,9 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
 
     if not rate_dps > 0:
         raise ModelError(f"nozzle rate must be positive, got {rate_dps:g} deg/s")
-    if nozzle0_deg is not None and not 0.0 <= nozzle0_deg <= 98.5:
-        raise ModelError(f"start nozzle angle {nozzle0_deg:g} deg is outside the actuator's 0 to 98.5 deg")
+    lo, hi = NOZZLE_RANGE_DEG
+    if nozzle0_deg is not None and not lo <= nozzle0_deg <= hi:
+        raise ModelError(f"start nozzle angle {nozzle0_deg:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
     os.environ.setdefault("JSBSIM_DEBUG", "0")
     fdm = jsbsim.FGFDMExec(str(root))
     fdm.set_debug_level(0)

@@ -189,7 +189,7 @@ def level_trim(fdm, V_kts: float, nozzle_deg: float = 0.0, h_ft: float = 500.0, 
     ------
     pyanalysis.trim.TrimError
         If no start gives residuals below ``tol`` with rpm within 50-100 %,
-        stick within its travel (-8.661 to 4.547 in) and, if required, the
+        stick within its travel (trim.CONTROL_LIMITS) and, if required, the
         airfoils flying. The message gives the best attempt's residuals and
         the checks it failed.
     """

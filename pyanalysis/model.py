@@ -24,6 +24,10 @@ import numpy as np
 
 __all__ = [
     "REPO_ROOT",
+    "NOZZLE_RANGE_DEG",
+    "RPM_RANGE_PCT",
+    "stick_range_in",
+    "declared",
     "ModelError",
     "FlightState",
     "AircraftData",
@@ -41,8 +45,17 @@ AIRCRAFT = "P1127"
 KTS_TO_FPS = 1.6878098571011957
 """Knots to ft/s (1 kt = 1852/3600 m/s, 1 ft = 0.3048 m)."""
 
-NOZZLE_RANGE_DEG = (0.0, 98.5)
-"""Nozzle actuator travel, deg (systems/P1127-fcs.xml clipto)."""
+def _clip(component: str) -> tuple[float, float]:
+    """The clipto limits of a flight-control component of systems/P1127-fcs.xml."""
+    root = ET.parse(REPO_ROOT / "systems" / "P1127-fcs.xml").getroot()
+    el = next(e for e in root.iter() if e.get("name") == component)
+    return float(el.findtext("clipto/min")), float(el.findtext("clipto/max"))
+
+
+NOZZLE_RANGE_DEG = _clip("fcs/nozzle-actuator")
+"""Nozzle actuator travel [deg], read from systems/P1127-fcs.xml (0 to 98.5)."""
+RPM_RANGE_PCT = _clip("propulsion/pegasus/rpm-pct")
+"""Engine speed range [%], read from systems/P1127-fcs.xml (50 to 100)."""
 
 
 class ModelError(RuntimeError):
@@ -64,7 +77,7 @@ class FlightState:
     h_ft : float
         Altitude above sea level [ft].
     nozzle_deg : float
-        Nozzle angle delta_j [deg], 0 (aft) to 98.5.
+        Nozzle angle delta_j [deg], 0 (aft) to the actuator's limit (NOZZLE_RANGE_DEG).
     stick_in : float
         Pilot's stick [in], positive forward.
     rpm_pct : float
@@ -314,3 +327,20 @@ def xml_table(name: str, root: Path | str = REPO_ROOT) -> tuple[str, np.ndarray,
     if name not in tables:
         raise ModelError(f"no table named {name!r} in the model's XML")
     return tables[name]
+
+
+def stick_range_in(root: Path | str = REPO_ROOT) -> tuple[float, float]:
+    """Stick travel [in]: the ends of Fig. 10's gearing table, where the tailplane
+    reaches its +12/-10 deg (systems/P1127-fcs.xml; beyond them JSBSim holds the ends)."""
+    _, x, _ = xml_table("fcs/tail-incidence-rad", root)
+    return float(x[0]), float(x[-1])
+
+
+def declared(name: str, root: Path | str = REPO_ROOT) -> float:
+    """The value of a property the model declares (``<property value="...">name``), read
+    from the XML without loading JSBSim (for checking arguments before a run)."""
+    for path in xml_files(root):
+        for el in ET.parse(path).iter("property"):
+            if (el.text or "").strip() == name and el.get("value") is not None:
+                return float(el.get("value"))
+    raise ModelError(f"the model declares no property {name!r}")

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .model import AircraftData, FlightState, xml_table
+from .model import RPM_RANGE_PCT, AircraftData, FlightState, xml_table
 
 __all__ = ["Component", "ForceModel", "evaluate", "table", "table_slope"]
 
@@ -196,7 +196,7 @@ def evaluate(state: FlightState, d: AircraftData, rho: float, alphadot: float = 
         Z_a_V=-half_rhoV * S_T * e * (a_T * cat - C_LT * sat))
 
     # --- Pegasus (Sec. III; App. B, C) ---
-    N = float(np.clip(state.rpm_pct, 50.0, 100.0))
+    N = float(np.clip(state.rpm_pct, *RPM_RANGE_PCT))
     T1, T2, W_a = pegasus(V, N, d)
     dV = 1e-4
     T1p, T2p, Wp = pegasus(V + dV, N, d)

@@ -14,17 +14,17 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.optimize import root
 
-from .model import KTS_TO_FPS, NOZZLE_RANGE_DEG, FlightState, ModelError, apply_state
+from .model import KTS_TO_FPS, NOZZLE_RANGE_DEG, RPM_RANGE_PCT, FlightState, ModelError, apply_state, stick_range_in
 
 __all__ = ["TrimError", "TrimResult", "CONTROL_LIMITS", "trim", "state_at"]
 
 CONTROL_LIMITS = {
-    "rpm_pct": (50.0, 100.0),
+    "rpm_pct": RPM_RANGE_PCT,
     "nozzle_deg": NOZZLE_RANGE_DEG,
-    "stick_in": (-8.661, 4.547),
+    "stick_in": stick_range_in(),
 }
-"""Travel of each trim control. The stick ends are where Fig. 10's gearing
-reaches the stabilator's +12 and -10 deg (systems/P1127-fcs.xml)."""
+"""Travel of each trim control, read from systems/P1127-fcs.xml. The stick ends
+are where Fig. 10's gearing reaches the stabilator's +12 and -10 deg."""
 
 RESIDUALS = ("accelerations/udot-ft_sec2", "accelerations/wdot-ft_sec2", "accelerations/qdot-rad_sec2")
 RESIDUAL_UNITS = ("ft/s^2", "ft/s^2", "rad/s^2")

@@ -22,6 +22,7 @@ import pandas as pd  # noqa: E402
 from pyanalysis.cli import OneLineParser, positive, run  # noqa: E402
 from pyanalysis.export import ROOT_UNITS, UNITS, hawker_siddeley_table, table1_markdown, write_csv  # noqa: E402
 from pyanalysis.fdm_transitions import TIMESERIES, Progress, fly_accelerating  # noqa: E402
+from pyanalysis.model import NOZZLE_RANGE_DEG  # noqa: E402
 
 PROG = "accel_transition.py"
 
@@ -56,12 +57,14 @@ def main(argv=None) -> int:
     ap.add_argument("--out", type=Path, default=Path("out/accel_transition"), help="output folder")
     ap.add_argument("--rate", type=positive("--rate"), default=3.5, help="nozzle retraction rate, deg/s (3.5)")
     ap.add_argument("--nozzle0", type=float, default=None,
-                    help="start nozzle angle, deg, 0-98.5 (default: the hover angle, thrust vertical)")
+                    help="start nozzle angle, deg, within the actuator's travel "
+                         f"({NOZZLE_RANGE_DEG[0]:g}-{NOZZLE_RANGE_DEG[1]:g}; default: the hover angle, thrust vertical)")
     ap.add_argument("--no-figures", action="store_true", help="skip the figures")
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     args = ap.parse_args(argv)
-    if args.nozzle0 is not None and not 0.0 <= args.nozzle0 <= 98.5:
-        ap.error(f"--nozzle0 {args.nozzle0:g} deg is outside the actuator's 0 to 98.5 deg")
+    lo, hi = NOZZLE_RANGE_DEG
+    if args.nozzle0 is not None and not lo <= args.nozzle0 <= hi:
+        ap.error(f"--nozzle0 {args.nozzle0:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
 
     t0 = time.perf_counter()
     progress = Progress(PROG, enabled=not args.quiet)

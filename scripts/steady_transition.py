@@ -11,6 +11,7 @@ Usage: python scripts/steady_transition.py [--out DIR] [--dv FPS] [--alpha DEG] 
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 from pathlib import Path
@@ -21,6 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from pyanalysis.cli import OneLineParser, positive, run  # noqa: E402
 from pyanalysis.export import ROOT_UNITS, UNITS, write_csv  # noqa: E402
 from pyanalysis.fdm_transitions import TIMESERIES, Progress, fly_steady  # noqa: E402
+from pyanalysis.model import declared  # noqa: E402
 
 PROG = "steady_transition.py"
 
@@ -31,12 +33,14 @@ def main(argv=None) -> int:
                                               "thesis's closed form.")
     ap.add_argument("--out", type=Path, default=Path("out/steady_transition"), help="output folder")
     ap.add_argument("--dv", type=positive("--dv"), default=10.0, help="speed step, ft/s (10)")
-    ap.add_argument("--alpha", type=float, default=6.0, help="angle of attack, deg (6); -8 to 12 with flaps 50")
+    ap.add_argument("--alpha", type=float, default=6.0,
+                    help="angle of attack, deg (6); within the linear lift range with flaps 50")
     ap.add_argument("--no-figures", action="store_true", help="skip the figures")
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     args = ap.parse_args(argv)
-    if not -8.0 <= args.alpha <= 12.0:
-        ap.error(f"--alpha {args.alpha:g} deg is outside the linear lift range with flaps 50 (-8 to 12 deg)")
+    lo, hi = (math.degrees(declared(f"aero/alpha-{e}-flaps50-rad")) for e in ("min", "max"))
+    if not lo <= args.alpha <= hi:
+        ap.error(f"--alpha {args.alpha:g} deg is outside the linear lift range with flaps 50 ({lo:.1f} to {hi:.1f} deg)")
 
     t0 = time.perf_counter()
     progress = Progress(PROG, enabled=not args.quiet)
