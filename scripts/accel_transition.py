@@ -37,6 +37,18 @@ def summary(tr, derivs: pd.DataFrame, roots: pd.DataFrame) -> str:
     lines = [f"end of transition (nozzles at 0 deg): t = {end.t_s:.1f} s, V = {end.V_kts:.1f} kt, "
              f"alpha = {end.alpha_deg:.2f} deg, climb angle = {end.gamma_deg:.2f} deg",
              f"maximum alpha {amax.alpha_deg:.2f} deg at {amax.V_kts:.0f} kt (t = {amax.t_s:.1f} s)"]
+    fg = roots[roots.source == "fglinearization"]
+    if len(fg):
+        def fastest(r):  # the fastest oscillatory mode's frequency at each speed, rad/s
+            osc = r[r.im > 0]
+            return pd.Series(np.hypot(osc.re, osc.im).to_numpy(), index=osc.V_kts).groupby(level=0).max()
+
+        a, b = fastest(js), fastest(fg)
+        common = a.index.intersection(b.index)
+        if len(common):
+            diff = np.abs(a[common] - b[common]) / b[common]
+            lines.append(f"FGLinearization cross-check above 30 kt: fastest mode's frequency within "
+                         f"{diff.median():.1%} (median), {diff.max():.1%} (worst, {diff.idxmax():.0f} kt)")
     if len(unstable):
         worst = unstable.loc[unstable.t_double_s.idxmin()]
         lines.append(f"worst time to double amplitude {worst.t_double_s:.2f} s at {worst.V_kts:.0f} kt ({worst['mode']})")

@@ -76,3 +76,14 @@ def test_hover_script_runs_in_cli(tmp_path):
     values = dict(re.findall(r"^\s*(h_ft|theta_deg) = (\S+)", text, re.M))
     assert abs(float(values["h_ft"]) - 500.0) < 20.0, values
     assert abs(float(values["theta_deg"]) - 6.0) < 1.0, values
+
+
+def test_loads_in_cli_with_aircraft_and_initfile(tmp_path):
+    """`jsbsim --root . --aircraft P1127 --initfile hover500`: the model and its initial
+    condition load and run in the command line without complaint."""
+    out = subprocess.run([_jsbsim_cli(), f"--root={REPO_ROOT}", "--aircraft=P1127", "--initfile=hover500",
+                          "--end=1", "--nohighlight"], capture_output=True, text=True, cwd=tmp_path, timeout=60)
+    text = out.stdout + out.stderr
+    assert out.returncode == 0 and "Execution beginning" in text, text[-2000:]
+    bad = [line for line in text.splitlines() if WARNING.search(line)]
+    assert not bad, "jsbsim complained:\n" + "\n".join(bad)
