@@ -7,7 +7,7 @@
   error plus pitch-rate damping; its output ap/stick-hold-in adds to the
   pilot's stick. Gains (docs/data-provenance.md): closed-loop pole pair about
   1.5 rad/s, damping 0.8, from the hover to 200 kt; they hold the attitude
-  within 0.75 deg through the accelerating transition.
+  within 1 deg (-0.82/+0.34) through the accelerating transition.
  </documentation>
 
  <property value="0">ap/attitude-hold-engage</property>
