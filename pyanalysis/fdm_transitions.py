@@ -34,7 +34,8 @@ from .model import (KTS_TO_FPS, NOZZLE_RANGE_DEG, REPO_ROOT, AircraftData, Fligh
 from .stability import modes, roots
 from .trim import TrimError, state_at, trim
 
-__all__ = ["SamplePoint", "Transition", "fly_accelerating", "fly_steady", "TABLE1_SPEEDS_KTS", "Progress"]
+__all__ = ["SamplePoint", "Transition", "fly_accelerating", "fly_steady", "TABLE1_SPEEDS_KTS", "Progress",
+           "TIMESERIES", "TIMESERIES_UNITS"]
 
 TABLE1_SPEEDS_KTS = (50.0, 75.0, 100.0, 125.0, 150.0, 175.0, 200.0)
 TIMESERIES = {
@@ -46,6 +47,13 @@ TIMESERIES = {
     "h_ft": "position/h-sl-ft", "q_deg_sec": "velocities/q-rad_sec",
 }
 """timeseries.csv columns and the JSBSim properties behind them (q in rad/s, converted)."""
+TIMESERIES_UNITS = {
+    "t_s": "s", "V_kts": "kt", "alpha_deg": "deg", "gamma_deg": "deg", "theta_deg": "deg", "nozzle_deg": "deg",
+    "rpm_pct": "% of maximum engine speed", "stick_in": "in, positive forward", "tail_incidence_deg": "deg",
+    "rcs_moment_lbft": "ft lbf, nose up", "thrust_cold_lbf": "lbf", "thrust_hot_lbf": "lbf", "h_ft": "ft",
+    "q_deg_sec": "deg/s",
+}
+"""Units of the timeseries.csv columns, for the CSV header."""
 
 
 class Progress:

@@ -145,10 +145,10 @@ def _fmt(x, digits=4):
     return f"{x:.{digits}g}"
 
 
-def report(d: AircraftData) -> str:
+def report(d: AircraftData, cf: pd.DataFrame | None = None, sens: pd.DataFrame | None = None) -> str:
     """Markdown: the agreement with Table I, row by row, and the sensitivity table."""
     t = load_table1()
-    cf = closed_form_at_table1(d, t)
+    cf = closed_form_at_table1(d, t) if cf is None else cf
     lines = ["| V kt | alpha deg | nozzle deg | " + " | ".join(
         f"{k} HS / ours ({'%'})" for k in ("Xu", "Zw", "Mq")) + " |", "|---" * 6 + "|"]
     for (_, r), (_, c) in zip(t.iterrows(), cf.iterrows()):
@@ -175,7 +175,7 @@ def report(d: AircraftData) -> str:
         lines.append(f"| {r.V_kts:.0f} | " + " | ".join(cells) + " |")
     wind = "\n".join(lines)
 
-    sens = sensitivity(d)
+    sens = sensitivity(d) if sens is None else sens
     lines = ["| estimate at an end of its range | " + " | ".join(sens.columns) + " |", "|---" * (1 + len(sens.columns)) + "|"]
     for label, row in sens.iterrows():
         lines.append(f"| {label} | " + " | ".join(f"{v:.0%}" for v in row) + " |")

@@ -21,7 +21,7 @@ import pandas as pd  # noqa: E402
 
 from pyanalysis.cli import OneLineParser, positive, run  # noqa: E402
 from pyanalysis.export import ROOT_UNITS, UNITS, hawker_siddeley_table, table1_markdown, write_csv  # noqa: E402
-from pyanalysis.fdm_transitions import TIMESERIES, Progress, fly_accelerating  # noqa: E402
+from pyanalysis.fdm_transitions import TIMESERIES_UNITS, Progress, fly_accelerating  # noqa: E402
 from pyanalysis.model import NOZZLE_RANGE_DEG  # noqa: E402
 
 PROG = "accel_transition.py"
@@ -85,9 +85,7 @@ def main(argv=None) -> int:
     roots = tr.root_table()
     out = args.out
     out.mkdir(parents=True, exist_ok=True)
-    ts_units = {k: v.split("/")[-1] for k, v in TIMESERIES.items()}
-    ts_units["q_deg_sec"] = "deg/s"
-    write_csv(tr.timeseries, out / "timeseries.csv", ts_units, "P.1127 accelerating transition in JSBSim")
+    write_csv(tr.timeseries, out / "timeseries.csv", TIMESERIES_UNITS, "P.1127 accelerating transition in JSBSim")
     write_csv(derivs, out / "derivatives.csv", UNITS, "P.1127 accelerating transition: derivatives")
     write_csv(roots, out / "roots.csv", ROOT_UNITS, "P.1127 accelerating transition: roots about the CG")
     (out / "table1_comparison.md").write_text(table1_markdown(derivs) + "\n")

@@ -21,7 +21,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from pyanalysis.cli import OneLineParser, positive, run  # noqa: E402
 from pyanalysis.export import ROOT_UNITS, UNITS, write_csv  # noqa: E402
-from pyanalysis.fdm_transitions import TIMESERIES, Progress, fly_steady  # noqa: E402
+from pyanalysis.fdm_transitions import TIMESERIES_UNITS, Progress, fly_steady  # noqa: E402
 from pyanalysis.model import declared  # noqa: E402
 
 PROG = "steady_transition.py"
@@ -48,8 +48,8 @@ def main(argv=None) -> int:
     derivs, roots = tr.derivative_table(), tr.root_table()
     out = args.out
     out.mkdir(parents=True, exist_ok=True)
-    units = {k: v.split("/")[-1] for k, v in TIMESERIES.items()}
-    units.update(t_s="s (empty: steady points)", q_deg_sec="deg/s", trim_residual_max="largest |udot|, |wdot| "
+    units = dict(TIMESERIES_UNITS)
+    units.update(t_s="s (empty: steady points)", trim_residual_max="largest |udot|, |wdot| "
                  "[ft/s^2] or |qdot| [rad/s^2] of the trim")
     write_csv(tr.timeseries, out / "timeseries.csv", units, "P.1127 nonaccelerating transition trimmed in JSBSim")
     write_csv(derivs, out / "derivatives.csv", UNITS, "P.1127 nonaccelerating transition: derivatives")

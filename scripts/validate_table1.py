@@ -19,8 +19,9 @@ from pyanalysis.validation import (TARGET, closed_form_at_table1, load_table1, m
                                    section_vi_roots, sensitivity, xu_breakdown)
 
 
-def misses(d):
-    t, cf = load_table1(), closed_form_at_table1(d)
+def misses(d, cf=None):
+    t = load_table1()
+    cf = closed_form_at_table1(d, t) if cf is None else cf
     out = {}
     for k, col in (("Xu", "Xu_b"), ("Zw", "Zw_b"), ("Mq", "Mq_w")):
         err = (cf[f"{k}_b"] - t[col]) / t[col].abs()
@@ -29,9 +30,11 @@ def misses(d):
 
 
 def page(d) -> str:
-    main, others, wind, sens = report(d)
-    miss, t, cf = misses(d)
+    # The Table I comparison and the sensitivity runs are computed once and shared.
+    cf = closed_form_at_table1(d)
     s = sensitivity(d)
+    main, others, wind, sens = report(d, cf, s)
+    miss, t, cf = misses(d, cf)
     ratio_mq = float(np.median(cf.Mq_b[1:] / t.Mq_w[1:]))
     xu_ratio = float(np.median(cf.Xu_b / t.Xu_b))
     b = xu_breakdown(d, 100)
