@@ -21,7 +21,7 @@ os.environ.setdefault("JSBSIM_DEBUG", "0")
 import jsbsim  # noqa: E402
 
 from pyanalysis.model import FlightState, apply_state, load_fdm  # noqa: E402
-from pyanalysis.trim import trim  # noqa: E402
+from pyanalysis.fdm.trim import trim  # noqa: E402
 
 DURATION_S = 30.0
 

@@ -35,8 +35,8 @@ def whole_script(repeat: int) -> list[float]:
 def one_point(repeat: int) -> dict:
     import jsbsim
 
-    from pyanalysis.fglinearization import level_trim
-    from pyanalysis.linearize import evaluations_per_point, linearize
+    from pyanalysis.fdm.fglinearization import level_trim
+    from pyanalysis.fdm.linearize import evaluations_per_point, linearize
     from pyanalysis.model import aircraft_data, apply_state, load_fdm
 
     fdm = load_fdm()

@@ -1,0 +1,64 @@
+"""The Hawker P.1127 in JSBSim and the closed form of AFIT thesis GAM/AE/68-11 (Winters, 1968).
+
+Two pipelines, one model:
+
+* :mod:`pyanalysis.thesis` -- the thesis's own method: the Section IV forces
+  (``forces``), the closed-form derivatives (``closed_form``), the transition
+  programs of Appendices B and C (``transitions``), Hawker Siddeley's Table I
+  (``table1``);
+* :mod:`pyanalysis.fdm` -- the JSBSim flight-dynamics model: trim from hover to
+  wing-borne flight (``trim``), linearization (``linearize``, and JSBSim's own
+  ``fglinearization`` as a cross-check), the transitions flown and trimmed
+  (``transitions``).
+
+Shared by both: :mod:`pyanalysis.model` (the JSBSim model files, a flight
+state, the aircraft's data), :mod:`pyanalysis.derivatives` (the one
+:class:`Derivatives` type, its axis conversion and moment-reference shift),
+:mod:`pyanalysis.stability` (the Section V quartic, roots and modes),
+:mod:`pyanalysis.units`, :mod:`pyanalysis.errors`. :mod:`pyanalysis.report`
+writes tables, figures and the validation page; :mod:`pyanalysis.cli` holds
+the command-line tools.
+
+The public entry points import from here (lazily, so that ``import
+pyanalysis`` is cheap)::
+
+    import pyanalysis
+    fdm = pyanalysis.load_fdm()                  # the P.1127 at a hover state
+    d = pyanalysis.aircraft_data(fdm)
+    pyanalysis.linearize(fdm, pyanalysis.FlightState.from_airspeed(100, 5), d)
+"""
+
+from __future__ import annotations
+
+import importlib
+
+__version__ = "0.2.0"
+
+_PUBLIC = {
+    "jsbsim_root": "model", "load_fdm": "model", "apply_state": "model", "aircraft_data": "model",
+    "FlightState": "model", "AircraftData": "model",
+    "Derivatives": "derivatives",
+    "roots": "stability", "modes": "stability", "state_matrix": "stability",
+    "ModelError": "errors", "TrimError": "errors",
+    "trim": "fdm.trim", "linearize": "fdm.linearize",
+    "fly_accelerating": "fdm.transitions", "fly_steady": "fdm.transitions",
+    "accelerating": "thesis.transitions", "nonaccelerating": "thesis.transitions",
+    "closed_form_derivatives": ("thesis.closed_form", "derivatives"),
+    "load_table1": "thesis.table1",
+}
+
+__all__ = sorted(_PUBLIC)
+
+
+def __getattr__(name):
+    if name not in _PUBLIC:
+        raise AttributeError(f"module 'pyanalysis' has no attribute {name!r}")
+    where = _PUBLIC[name]
+    module, attr = where if isinstance(where, tuple) else (where, name)
+    value = getattr(importlib.import_module(f".{module}", __name__), attr)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(list(globals()) + __all__)

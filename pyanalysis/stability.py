@@ -28,9 +28,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .derivatives import Derivatives
+from .units import G_FPS2
+
 __all__ = [
-    "G_FPS2",
-    "Derivatives",
     "state_matrix",
     "quartic",
     "roots",
@@ -39,51 +40,11 @@ __all__ = [
     "REAL_TOL",
 ]
 
-G_FPS2 = 32.174
-"""Standard gravity [ft/s^2]. The thesis's programs use 32.2."""
-
 REAL_TOL = 1e-9
 """A root s counts as real when ``|Im s| <= REAL_TOL * max(1, |s|)``."""
 
 _PAIR_TOL = 1e-6
 """Relative distance within which a root and the conjugate of another pair up."""
-
-
-@dataclass(frozen=True)
-class Derivatives:
-    """Dimensional longitudinal stability derivatives, body axes (thesis Sec. IV-V).
-
-    X and Z derivatives are per unit mass, M derivatives per unit Iyy, as in the
-    thesis's programs (``XUM = XU*32.2/WEI``, ``MUPM = MUP/IYY``, ...).
-
-    Attributes
-    ----------
-    Xu, Xw : float
-        dX/du / m, dX/dw / m [1/s].
-    Zu, Zw : float
-        dZ/du / m, dZ/dw / m [1/s].
-    Zwdot : float
-        dZ/dw_dot / m [dimensionless].
-    Zq : float
-        dZ/dq / m [ft/s per rad/s].
-    Mu, Mw : float
-        dM/du / Iyy, dM/dw / Iyy [1/(ft s)] (rad/s^2 per ft/s).
-    Mwdot : float
-        dM/dw_dot / Iyy [1/ft] (rad/s^2 per ft/s^2).
-    Mq : float
-        dM/dq / Iyy [1/s].
-    """
-
-    Xu: float
-    Xw: float
-    Zu: float
-    Zw: float
-    Zwdot: float
-    Zq: float
-    Mu: float
-    Mw: float
-    Mwdot: float
-    Mq: float
 
 
 def _one_minus_zwdot(d: Derivatives) -> float:

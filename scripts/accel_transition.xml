@@ -5,12 +5,17 @@
   hover at 500 ft the engine runs at 95 % RPM, the attitude hold keeps 6 deg,
   and from the first time step the nozzles retract at 3.5 deg/s from the hover
   angle (thrust vertical: 90 deg - attitude - engine offset) to 0 deg.
-  Run: jsbsim --root . --script scripts/accel_transition.xml
-  (JSBSim writes accel_transition.csv in the root folder). The transition/*
-  properties below are its parameters; scripts/accel_transition.py sets them.
+  Run (JSBSim writes accel_transition.csv into the output path, which must exist
+  and be absolute; without one, into the root folder):
+    mkdir -p out; jsbsim --root "$(python -m pyanalysis root)" \
+      --script scripts/accel_transition.xml --outputpath "$PWD/out"
+  The run ends when the nozzles reach 0 deg (simulation/terminate); the end
+  time 300 s only bounds it, so rates down to 84/300 = 0.28 deg/s complete.
+  The transition/* properties below are its parameters (set them with
+  --property=transition/nozzle-rate-dps=5); scripts/accel_transition.py sets them.
  </description>
  <use aircraft="P1127" initialize="hover500"/>
- <run start="0.0" end="30.0" dt="0.008333333333333333">
+ <run start="0.0" end="300.0" dt="0.008333333333333333">
   <property value="3.5">transition/nozzle-rate-dps</property>
   <property value="95.0">transition/rpm-pct</property>
   <property value="6.0">transition/theta-ref-deg</property>
@@ -51,6 +56,7 @@
     <property caption="theta_deg">attitude/theta-deg</property>
     <property caption="h_ft">position/h-sl-ft</property>
    </notify>
+   <set name="simulation/terminate" value="1"/>
   </event>
  </run>
  <output name="accel_transition.csv" type="CSV" rate="10">

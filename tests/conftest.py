@@ -5,7 +5,9 @@ from pathlib import Path
 
 import pytest
 
-from pyanalysis.model import REPO_ROOT, aircraft_data, load_fdm
+from pyanalysis.model import aircraft_data, load_fdm
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="session")

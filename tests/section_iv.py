@@ -16,7 +16,7 @@ so the tail-lift term of M is -L_T sin(alpha_t) z_T.
 
 What this checks, and what not: it is independent of JSBSim's bookkeeping
 (reference point, force stations, frames, the XML's function trees), but it
-makes the same modelling decisions as the model and pyanalysis.thesis_model
+makes the same modelling decisions as the model and pyanalysis.thesis.forces
 (E1-E3, tail lift resolved with alpha_t as Sec. IV prints it (E30), the
 thesis's lag factor (E23)); those decisions are argued in docs/errata.md, not
 tested here.

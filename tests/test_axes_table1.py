@@ -1,9 +1,9 @@
-"""pyanalysis.axes against the thesis's Table I and against analytic cases.
+"""pyanalysis.derivatives against the thesis's Table I and against analytic cases.
 
 Table I of AFIT GAM/AE/68-11 (Winters 1968, Section IV, "Hawker Siddeley Derivatives")
 lists Hawker Siddeley's derivatives (Ref 2) in wind axes and the thesis's conversion to
 body axes, both at the wing-body aerodynamic centre. The data are transcribed in
-``tests/data/table1_hawker_siddeley.csv`` with the printed digits kept.
+``pyanalysis/thesis/data/table1_hawker_siddeley.csv`` with the printed digits kept.
 """
 
 from __future__ import annotations
@@ -16,9 +16,24 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pyanalysis.axes import DERIVATIVES, body_to_wind, shift_moment_reference, wind_to_body
+from pyanalysis.derivatives import DERIVATIVES, Derivatives
+from pyanalysis.derivatives import body_to_wind as _b2w
+from pyanalysis.derivatives import shift_moment_reference as _shift
+from pyanalysis.derivatives import wind_to_body as _w2b
 
-TABLE1 = Path(__file__).parent / "data" / "table1_hawker_siddeley.csv"
+
+def wind_to_body(*a, **k):  # the mapping interface these tests were written for
+    return _w2b(*a, **k).as_dict()
+
+
+def body_to_wind(*a, **k):
+    return _b2w(*a, **k).as_dict()
+
+
+def shift_moment_reference(*a, **k):
+    return _shift(*a, **k).as_dict()
+
+TABLE1 = Path(__file__).resolve().parents[1] / "pyanalysis" / "thesis" / "data" / "table1_hawker_siddeley.csv"
 UW = ("Xu", "Xw", "Zu", "Zw", "Mu", "Mw")  # the derivatives Table I gives in both axes
 
 

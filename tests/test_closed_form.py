@@ -1,6 +1,6 @@
 """Closed-form derivatives against central differences of the Section IV equations.
 
-The closed form (pyanalysis.closed_form) differentiates the thesis's force
+The closed form (pyanalysis.thesis.closed_form) differentiates the thesis's force
 equations analytically and exactly (the small-angle steps and dropped terms of
 the printed derivation are corrected, docs/errata.md E15-E25), so it must
 equal a central difference of the same equations to the difference's own
@@ -20,9 +20,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyanalysis.closed_form import derivatives
+from pyanalysis.thesis.closed_form import derivatives
 from pyanalysis.model import FlightState
-from pyanalysis.thesis_model import evaluate
+from pyanalysis.thesis.forces import evaluate
 
 RHO = 0.0023416  # slug/ft^3, ISA at 500 ft; any density serves the comparison
 RTOL = 1e-5

@@ -6,11 +6,13 @@ from dataclasses import asdict, replace
 
 import numpy as np
 import pytest
+
+from conftest import REPO_ROOT
 from scipy.linalg import expm
 
-from pyanalysis.fdm_transitions import fly_accelerating, fly_steady
-from pyanalysis.fglinearization import REFERENCE_NOZZLE_DEG, jsbsim_longitudinal_A, level_trim
-from pyanalysis.linearize import linearize
+from pyanalysis.fdm.transitions import fly_accelerating, fly_steady
+from pyanalysis.fdm.fglinearization import REFERENCE_NOZZLE_DEG, jsbsim_longitudinal_A, level_trim
+from pyanalysis.fdm.linearize import linearize
 from pyanalysis.model import aircraft_data, apply_state, load_fdm
 from pyanalysis.stability import state_matrix
 
@@ -176,12 +178,12 @@ def test_linear_model_follows_nonlinear_response(lfdm, level, V):
 
 def test_readme_table1_is_current(accelerating):
     """The README's comparison with Table I is generated from the flown transition's
-    derivatives (pyanalysis.export.table1_markdown): it must match the model as it is."""
+    derivatives (pyanalysis.report.export.table1_markdown): it must match the model as it is."""
     import pandas as pd
 
-    from pyanalysis.export import hawker_siddeley_table, table1_markdown
-    from pyanalysis.model import REPO_ROOT
-    derivs = pd.concat([accelerating.derivative_table(), hawker_siddeley_table()], ignore_index=True)
+    from pyanalysis.report.export import derivative_table, hawker_siddeley_table, table1_markdown
+    derivs = pd.concat([derivative_table(accelerating.points), hawker_siddeley_table(accelerating.points)],
+                       ignore_index=True)
     text = (REPO_ROOT / "README.md").read_text()
     block = text.split("<!-- table1:begin -->\n")[1].split("<!-- table1:end -->")[0].strip()
     assert block == table1_markdown(derivs), "README.md's Table I comparison is stale: run scripts/accel_transition.py"

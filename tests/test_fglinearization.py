@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from pyanalysis.fglinearization import (
+from pyanalysis.fdm.fglinearization import (
     ALPHADOT_IC,
     JSBSIM_UNITS,
     LONGITUDINAL_STATES,
@@ -23,7 +23,8 @@ from pyanalysis.fglinearization import (
     trim_residuals,
 )
 from pyanalysis.model import FlightState, apply_state, load_fdm
-from pyanalysis.trim import CONTROL_LIMITS, TrimError
+from pyanalysis.errors import TrimError
+from pyanalysis.fdm.trim import control_limits
 
 SPEEDS = (100.0, 150.0, 200.0)
 WING_BORNE = (150.0, 200.0)
@@ -96,7 +97,7 @@ def test_level_trim(lfdm, plain_fdm, trims, V):
         assert np.max(np.abs(trim_residuals(f, s))) < 1e-6
         assert f["aero/airfoils-flying"] == 1.0
     for c in ("rpm_pct", "stick_in"):
-        lo, hi = CONTROL_LIMITS[c]
+        lo, hi = control_limits()[c]
         assert lo <= getattr(s, c) <= hi, c
 
 

@@ -6,8 +6,10 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from pyanalysis.model import REPO_ROOT, FlightState, apply_state
-from pyanalysis.trim import trim
+from conftest import REPO_ROOT
+
+from pyanalysis.model import FlightState, apply_state
+from pyanalysis.fdm.trim import trim
 
 
 @pytest.fixture(scope="module")
@@ -62,7 +64,7 @@ def test_hover_script_uses_the_current_trim(hover):
 def test_trim_that_cannot_converge_names_residuals_and_limits(fdm):
     """5000 lb of ballast puts the hover beyond the Pegasus's 100 % RPM (15,500 lbf at
     V = 0, Sec. III's law): the trim must say so, with its residuals and the limit hit."""
-    from pyanalysis.trim import TrimError
+    from pyanalysis.errors import TrimError
     heavy = FlightState(theta_deg=6.0, nozzle_deg=84.0, rpm_pct=95.0, stick_in=-1.4,
                         extra={"inertia/pointmass-weight-lbs[0]": 5000.0})
     try:

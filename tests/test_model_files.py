@@ -9,7 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from pyanalysis.model import REPO_ROOT, xml_files
+from conftest import REPO_ROOT
+
+from pyanalysis.model import xml_files
 
 lxml_etree = pytest.importorskip("lxml.etree")
 

@@ -8,7 +8,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from pyanalysis.model import REPO_ROOT
+from conftest import REPO_ROOT
+
 
 SCRIPTS = REPO_ROOT / "scripts"
 
@@ -43,11 +44,11 @@ def test_bad_arguments_give_one_line_and_exit_2(args, tmp_path):
     assert len(lines) == 1 and "error" in lines[0] and "Traceback" not in out.stderr, out.stderr
 
 
-def test_unwritable_output_gives_one_line_and_exit_1(tmp_path):
+def test_unwritable_output_gives_one_line_and_exit_2(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("")
     out = _run(SCRIPTS / "hover.py", "--out", blocker / "sub", "--duration", "0.1", cwd=tmp_path)
-    assert out.returncode == 1 and "Traceback" not in out.stderr, out.stderr
+    assert out.returncode == 2 and "Traceback" not in out.stderr, out.stderr
     assert len([line for line in out.stderr.splitlines() if line.strip()]) == 1, out.stderr
 
 
@@ -60,12 +61,13 @@ def test_accel_transition_outputs(tmp_path):
                 "tail_incidence_deg", "rcs_moment_lbft", "thrust_cold_lbf", "thrust_hot_lbf", "h_ft"):
         assert col in ts.columns, col
     d = pd.read_csv(tmp_path / "derivatives.csv", comment="#")
-    assert list(d.columns) == ["V_kts", "alpha_deg", "theta_deg", "nozzle_deg", "source", "axes", "Xu", "Xw", "Zu",
+    assert list(d.columns) == ["point", "V_kts", "alpha_deg", "theta_deg", "nozzle_deg", "source", "axes", "Xu", "Xw", "Zu",
                                "Zw", "Zwdot", "Zq", "Mu", "Mw", "Mwdot", "Mq"]
     assert set(d["source"]) == {"jsbsim", "closed_form", "hawker_siddeley"}
+    assert set(r["source"]) == {"jsbsim", "closed_form", "fglinearization"}
     assert set(d["axes"]) == {"body_cg", "body_ac", "wind_ac"}
     r = pd.read_csv(tmp_path / "roots.csv", comment="#")
-    assert list(r.columns) == ["V_kts", "source", "re", "im", "t_double_s", "t_half_s", "period_s", "mode"]
+    assert list(r.columns) == ["point", "V_kts", "source", "re", "im", "t_double_s", "t_half_s", "period_s", "mode"]
     assert "end of transition" in out.stdout and "every root stable from" in out.stdout
 
 

@@ -12,7 +12,9 @@ import numpy as np
 import pytest
 from scipy.optimize import linear_sum_assignment
 
-from pyanalysis.stability import Derivatives, G_FPS2, Mode, modes, quartic, roots, state_matrix
+from pyanalysis.derivatives import Derivatives
+from pyanalysis.stability import Mode, modes, quartic, roots, state_matrix
+from pyanalysis.units import G_FPS2
 
 KTS_FPS = 1.6878099  # ft/s per knot
 

@@ -3,9 +3,10 @@
 import numpy as np
 import pytest
 
-from pyanalysis.model import ModelError
-from pyanalysis.thesis_model import evaluate
-from pyanalysis.transitions import G0, accelerating, isa_density, nonaccelerating
+from pyanalysis.errors import ModelError
+from pyanalysis.thesis.forces import evaluate
+from pyanalysis.thesis.transitions import accelerating, isa_density, nonaccelerating
+from pyanalysis.units import G_FPS2 as G0
 
 
 @pytest.fixture(scope="module")

@@ -9,11 +9,15 @@
   line (FDL), in inches. External-force directions are body axes (x forward,
   z down).
 
+  Release PRODUCTION: the model is complete and validated for what it claims,
+  the longitudinal thesis study (docs/validation.md says how well); it is not
+  a lateral-directional model (see the note in the fileheader).
+
   Every number below has its source in docs/data-provenance.md. Numbers that
   are estimates are marked "estimate" there, with their reasoning and what they
   cost (sensitivity). None was fitted to Hawker Siddeley's Table I.
 -->
-<fdm_config name="P1127" version="2.0" release="BETA"
+<fdm_config name="P1127" version="2.0" release="PRODUCTION"
  xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
  xsi:noNamespaceSchemaLocation="http://jsbsim.sourceforge.net/JSBSim.xsd">
 
@@ -314,6 +318,15 @@
    Flaps have two positions only, up and 50 deg (fcs/flap-pos-norm 0 or 1);
    values between are a linear blend, not data.
   </documentation>
+
+  <!-- Planform and fuselage data the analysis derives from (thesis App. A);
+       JSBSim's own metrics hold only the results (area, span, MAC). -->
+  <property value="140.0">geometry/wing-root-chord-in</property>
+  <property value="0.4">geometry/wing-taper-ratio</property>
+  <property value="0.84">geometry/wing-tan-le-sweep</property>
+  <property value="509.92">geometry/fuselage-length-in</property>
+  <property value="67.0">geometry/htail-root-chord-in</property>
+  <property value="21.0">geometry/htail-tip-chord-in</property>
 
   <property value="3.35">aero/a-wb-flaps0-per-rad</property>
   <property value="3.30">aero/a-wb-flaps50-per-rad</property>

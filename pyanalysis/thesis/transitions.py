@@ -13,11 +13,11 @@
   then RPM from thrust); solving the three equations at once gives the
   iteration's fixed point without its 100 lbf ft tolerance.
 
-At every point the closed-form derivatives (:mod:`pyanalysis.closed_form`)
+At every point the closed-form derivatives (:mod:`pyanalysis.thesis.closed_form`)
 about the CG and the wing-body a.c., and the roots of the stability quartic
 about the CG (:mod:`pyanalysis.stability`), are evaluated.
 
-The forces are the thesis's (:mod:`pyanalysis.thesis_model`) with the
+The forces are the thesis's (:mod:`pyanalysis.thesis.forces`) with the
 P.1127's data from the JSBSim model; the atmosphere is ISA at the given
 altitude (500 ft by default, where the JSBSim transitions fly).
 """
@@ -29,27 +29,39 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from scipy.optimize import brentq, root
 
+from ..derivatives import Derivatives
+from ..errors import ModelError
+from ..model import AircraftData, FlightState, neutral_stick_in, nozzle_range_deg, rpm_range_pct, stick_range_in
+from ..stability import modes, roots
+from ..units import G_FPS2, KTS_TO_FPS
 from .closed_form import derivatives_from_model
-from .model import KTS_TO_FPS, AircraftData, FlightState, ModelError
-from .stability import Derivatives, modes, roots
-from .thesis_model import evaluate
-from .trim import CONTROL_LIMITS
+from .forces import evaluate
 
 __all__ = ["TransitionPoint", "accelerating", "nonaccelerating", "isa_density", "moment_trim_stick"]
 
-G0 = 32.174
-
 
 def isa_density(h_ft: float) -> float:
-    """ISA density [slug/ft^3] at geopotential altitude ``h_ft`` (troposphere)."""
+    """ISA density [slug/ft^3] at geopotential altitude ``h_ft`` [ft] (troposphere).
+
+    Parameters
+    ----------
+    h_ft : float
+        Geopotential altitude [ft], below 36,089 ft.
+    """
     T = 518.67 - 0.00356616 * h_ft
     return 0.0023769 * (T / 518.67) ** 4.2559
 
 
 @dataclass
 class TransitionPoint:
-    """One point of a transition: the trim and, about it, derivatives and roots."""
+    """One point of a transition: the trim and, about it, derivatives and roots.
 
+    Angles in deg, speeds in ft/s (``V_kts`` in kt), stick in in, moments in ft lbf,
+    thrusts in lbf; ``body_cg``, ``body_ac`` the closed-form derivatives about the CG
+    and the wing-body a.c.; ``roots`` about the CG [1/s].
+    """
+
+    point_id: int
     t_s: float
     V_fps: float
     alpha_deg: float
@@ -70,15 +82,34 @@ class TransitionPoint:
 
     @property
     def V_kts(self) -> float:
+        """True airspeed [kt]."""
         return self.V_fps / KTS_TO_FPS
+
+    @property
+    def derivs(self) -> dict:
+        """(source, axes) -> Derivatives, as the FDM's sample points have them."""
+        return {("closed_form", "body_cg"): self.body_cg, ("closed_form", "body_ac"): self.body_ac}
+
+    def root_sets(self) -> dict:
+        """source -> roots about the CG."""
+        return {"closed_form": self.roots}
 
 
 def moment_trim_stick(state: FlightState, d: AircraftData, rho: float) -> tuple[float, float]:
     """Stick [in] that balances the moment about the CG (the thesis's moment
     equation, solved for l_s), and the moment left [ft lbf] (0 unless the
     controls saturate). M falls monotonically with forward stick (both the
-    tailplane and the puffers pitch the nose down), so a bracket finds it."""
-    lo, hi = CONTROL_LIMITS["stick_in"]
+    tailplane and the puffers pitch the nose down), so a bracket finds it.
+
+    Parameters
+    ----------
+    state : FlightState
+        The point; its stick is ignored.
+    d : AircraftData
+    rho : float
+        Air density [slug/ft^3].
+    """
+    lo, hi = stick_range_in()
 
     def M(stick):
         return evaluate(replace(state, stick_in=stick), d, rho).M(d.x_cg_in, d.z_cg_in)
@@ -91,13 +122,13 @@ def moment_trim_stick(state: FlightState, d: AircraftData, rho: float) -> tuple[
     return stick, M(stick)
 
 
-def _point(t, state, gamma, d, rho, residual):
+def _point(point_id, t, state, gamma, d, rho, residual):
     fm = evaluate(state, d, rho)
     cg = derivatives_from_model(fm, d)
     ac = derivatives_from_model(fm, d, d.x_ac_in, d.z_ac_in)
-    r = roots(cg, state.u_fps, state.w_fps, np.radians(state.theta_deg), g=G0)
+    r = roots(cg, state.u_fps, state.w_fps, np.radians(state.theta_deg), g=G_FPS2)
     return TransitionPoint(
-        t_s=t, V_fps=fm.V, alpha_deg=np.degrees(fm.alpha), gamma_deg=gamma, theta_deg=state.theta_deg,
+        point_id=point_id, t_s=t, V_fps=fm.V, alpha_deg=np.degrees(fm.alpha), gamma_deg=gamma, theta_deg=state.theta_deg,
         nozzle_deg=state.nozzle_deg, stick_in=state.stick_in, tail_incidence_deg=np.degrees(fm.parts["i_t"]),
         rcs_moment_lbft=fm.parts["M_R"], rpm_pct=state.rpm_pct, thrust_cold_lbf=fm.parts["T1"],
         thrust_hot_lbf=fm.parts["T2"], moment_residual_lbft=residual, body_cg=cg, body_ac=ac, roots=r,
@@ -111,6 +142,7 @@ def accelerating(d: AircraftData, theta_deg: float = 6.0, rpm_pct: float = 95.0,
     Parameters
     ----------
     d : AircraftData
+        The aircraft (:func:`pyanalysis.model.aircraft_data`).
     theta_deg : float
         Constant attitude theta_0 [deg] (thesis 6).
     rpm_pct : float
@@ -140,7 +172,7 @@ def accelerating(d: AircraftData, theta_deg: float = 6.0, rpm_pct: float = 95.0,
     th = np.radians(theta_deg)
     u_x = w_z = 0.0  # Earth axes: forward, down [ft/s]
     t, out = 0.0, []
-    stick = -1.4
+    stick = neutral_stick_in()
     while True:
         V = np.hypot(u_x, w_z)
         gamma = np.arctan2(-w_z, u_x) if V > 0 else 0.0
@@ -149,12 +181,12 @@ def accelerating(d: AircraftData, theta_deg: float = 6.0, rpm_pct: float = 95.0,
                             nozzle_deg=noz, stick_in=stick, rpm_pct=rpm_pct, flaps=1.0, downwash_schedule=0)
         stick, residual = moment_trim_stick(state, d, rho)
         state = replace(state, stick_in=stick)
-        out.append(_point(t, state, np.degrees(gamma), d, rho, residual))
+        out.append(_point(len(out), t, state, np.degrees(gamma), d, rho, residual))
         if noz <= 0.0:
             return out
         fm = evaluate(state, d, rho)
         ax = (fm.X * np.cos(th) + fm.Z * np.sin(th)) / m
-        az = (-fm.X * np.sin(th) + fm.Z * np.cos(th)) / m + G0
+        az = (-fm.X * np.sin(th) + fm.Z * np.cos(th)) / m + G_FPS2
         u_x, w_z = u_x + ax * dt, w_z + az * dt
         noz = max(0.0, noz - rate_dps * dt)
         t += dt
@@ -167,6 +199,7 @@ def nonaccelerating(d: AircraftData, alpha_deg: float = 6.0, dV_fps: float = 10.
     Parameters
     ----------
     d : AircraftData
+        The aircraft (:func:`pyanalysis.model.aircraft_data`).
     alpha_deg : float
         Angle of attack [deg], also the attitude in level flight (thesis 6).
     dV_fps : float
@@ -184,9 +217,9 @@ def nonaccelerating(d: AircraftData, alpha_deg: float = 6.0, dV_fps: float = 10.
         raise ModelError(f"speed step must be positive, got {dV_fps:g} ft/s")
     rho = isa_density(h_ft)
     a = np.radians(alpha_deg)
-    W = d.mass_slug * G0
-    lim = [CONTROL_LIMITS[c] for c in ("rpm_pct", "nozzle_deg", "stick_in")]
-    x = np.array([90.0, 90.0 - alpha_deg, -1.4])
+    W = d.mass_slug * G_FPS2
+    lim = [rpm_range_pct(), nozzle_range_deg(), stick_range_in()]
+    x = np.array([90.0, 90.0 - alpha_deg, neutral_stick_in()])
     out = []
     for V in np.arange(0.0, V_max_fps + dV_fps / 2, dV_fps):
         base = FlightState(u_fps=V * np.cos(a), w_fps=V * np.sin(a), theta_deg=alpha_deg, flaps=1.0,
@@ -215,5 +248,5 @@ def nonaccelerating(d: AircraftData, alpha_deg: float = 6.0, dV_fps: float = 10.
         state = trial(np.array([rpm, max(noz, 0.0), stick]))
         if noz <= 0.0:
             return out
-        out.append(_point(0.0, state, 0.0, d, rho, f(x)[2] * W * d.c_bar_ft))
+        out.append(_point(len(out), 0.0, state, 0.0, d, rho, f(x)[2] * W * d.c_bar_ft))
     raise ModelError(f"the nozzles did not reach 0 deg by {V_max_fps:g} ft/s")

@@ -3,7 +3,7 @@
 Each force of Section IV is a component with a body-axis force (X, Z) acting at
 its station, or a couple; the total X, Z and the moment about any reference
 point follow, and so do their partial derivatives with respect to airspeed and
-angle of attack, which :mod:`pyanalysis.closed_form` turns into the stability
+angle of attack, which :mod:`pyanalysis.thesis.closed_form` turns into the stability
 derivatives. The aircraft's numbers come from the JSBSim XML
 (:mod:`pyanalysis.model`).
 
@@ -17,19 +17,37 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .model import RPM_RANGE_PCT, AircraftData, FlightState, xml_table
+from ..derivatives import moment_about
+from ..model import AircraftData, FlightState, rpm_range_pct, xml_table
+from ..units import IN_PER_FT
 
-__all__ = ["Component", "ForceModel", "evaluate", "table", "table_slope"]
+__all__ = ["Component", "ForceModel", "evaluate", "pegasus", "table", "table_slope"]
 
 
 def table(name: str, x: float) -> float:
-    """Value of the model's table ``name`` at ``x`` (linear, ends held, as JSBSim)."""
+    """Value of the model's table ``name`` at ``x`` (linear, ends held, as JSBSim).
+
+    Parameters
+    ----------
+    name : str
+        The table's function name in the XML (:func:`pyanalysis.model.xml_table`).
+    x : float
+        The independent variable, in the table's unit.
+    """
     _, xs, ys = xml_table(name)
     return float(np.interp(x, xs, ys))
 
 
 def table_slope(name: str, x: float) -> float:
-    """Slope d(table)/dx at ``x``: the segment's slope (the mean of the two at a breakpoint)."""
+    """Slope d(table)/dx at ``x``: the segment's slope (the mean of the two at a breakpoint).
+
+    Parameters
+    ----------
+    name : str
+        The table's function name in the XML.
+    x : float
+        The independent variable, in the table's unit.
+    """
     _, xs, ys = xml_table(name)
     h = 1e-7 * max(1.0, abs(x))
     return float((np.interp(x + h, xs, ys) - np.interp(x - h, xs, ys)) / (2 * h))
@@ -65,12 +83,14 @@ class Component:
     Z_w: float = 0.0
 
     def moment(self, x_ref_in: float, z_ref_in: float) -> float:
-        """Pitching moment about the reference point [ft lbf]."""
+        """Pitching moment [ft lbf] about the point (``x_ref_in`` aft of the apex,
+        ``z_ref_in`` up from the FDL)."""
         return self.arm_moment(self.X, self.Z, x_ref_in, z_ref_in) + self.couple
 
     def arm_moment(self, X: float, Z: float, x_ref_in: float, z_ref_in: float) -> float:
-        """Moment of a force (X, Z) acting at this component's station about the reference."""
-        return (-(self.z_in - z_ref_in) * X - (x_ref_in - self.x_in) * Z) / 12.0
+        """Moment [ft lbf] of a force (X, Z) [lbf] acting at this component's station
+        about the point (``x_ref_in``, ``z_ref_in``) [in]."""
+        return moment_about(X, Z, (x_ref_in - self.x_in) / IN_PER_FT, (z_ref_in - self.z_in) / IN_PER_FT)
 
 
 @dataclass
@@ -99,6 +119,7 @@ class ForceModel:
         return sum(c.Z for c in self.components)
 
     def M(self, x_ref_in: float, z_ref_in: float) -> float:
+        """Total pitching moment [ft lbf] about (``x_ref_in``, ``z_ref_in``) [in]."""
         return sum(c.moment(x_ref_in, z_ref_in) for c in self.components)
 
     def component(self, name: str) -> Component:
@@ -181,7 +202,7 @@ def evaluate(state: FlightState, d: AircraftData, rho: float, alphadot: float = 
     alpha_t = (1 - deda) * alpha + i_t - eps0
     sat, cat = np.sin(alpha_t), np.cos(alpha_t)
     a_T = flying * p("aero/a-t-per-rad")
-    l_t = (d.x_tail_ac_in - d.x_cg_in) / 12.0
+    l_t = (d.x_tail_ac_in - d.x_cg_in) / IN_PER_FT
     LT_q = a_T * S_T * half_rhoV * l_t
     LT_adot_V = a_T * S_T * 0.5 * rho * l_t * (1 - deda) * deda
     LT_adot = LT_adot_V * V
@@ -196,7 +217,7 @@ def evaluate(state: FlightState, d: AircraftData, rho: float, alphadot: float = 
         Z_a_V=-half_rhoV * S_T * e * (a_T * cat - C_LT * sat))
 
     # --- Pegasus (Sec. III; App. B, C) ---
-    N = float(np.clip(state.rpm_pct, *RPM_RANGE_PCT))
+    N = float(np.clip(state.rpm_pct, *rpm_range_pct()))
     T1, T2, W_a = pegasus(V, N, d)
     dV = 1e-4
     T1p, T2p, Wp = pegasus(V + dV, N, d)
@@ -214,8 +235,8 @@ def evaluate(state: FlightState, d: AircraftData, rho: float, alphadot: float = 
     bleed_ref = 1 - p("rcs/bleed-rpm-coefficient") * (1 - p("rcs/reference-rpm-pct") / 100.0)
     M_R = table("rcs/moment-ref-lbft", stick) * bleed / bleed_ref
     x_n, x_tp = d.stations_in["nose_puffer"], d.stations_in["tail_puffer"]
-    F_R2 = max(M_R, 0.0) / ((d.x_cg_in - x_n) / 12.0)
-    F_R1 = max(-M_R, 0.0) / ((x_tp - d.x_cg_in) / 12.0)
+    F_R2 = max(M_R, 0.0) / ((d.x_cg_in - x_n) / IN_PER_FT)
+    F_R1 = max(-M_R, 0.0) / ((x_tp - d.x_cg_in) / IN_PER_FT)
     if bleed_cost:
         T1 -= F_R1 + F_R2
 
@@ -240,8 +261,23 @@ def evaluate(state: FlightState, d: AircraftData, rho: float, alphadot: float = 
 
 
 def pegasus(V: float, rpm_pct: float, d: AircraftData) -> tuple[float, float, float]:
-    """Pegasus gross thrusts T1, T2 [lbf] and intake air flow W_a [lbf/s] at airspeed
-    ``V`` [ft/s] and engine speed ``rpm_pct`` (engine/Pegasus.xml, Sec. III, App. B, C)."""
+    """Pegasus gross thrusts and intake air flow (engine/Pegasus.xml; Sec. III, App. B, C).
+
+    Parameters
+    ----------
+    V : float
+        True airspeed [ft/s].
+    rpm_pct : float
+        Engine speed [% of maximum].
+    d : AircraftData
+
+    Returns
+    -------
+    T1, T2 : float
+        Cold (front) and hot (rear) gross thrust [lbf].
+    W_a : float
+        Intake air flow [lbf/s].
+    """
     p = d.prop
     T1s = p("propulsion/pegasus/thrust-cold-ref-static-lbf")
     T2s = p("propulsion/pegasus/thrust-hot-ref-static-lbf")

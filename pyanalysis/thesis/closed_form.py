@@ -4,7 +4,7 @@ X_u = (1/m) dX/du, ..., M_q = (1/I_yy) dM/dq, dimensional, body axes, about a
 moment reference the caller chooses (the CG, or the wing-body aerodynamic
 centre as H1 of Appendix C, where Hawker Siddeley's Table I is given).
 
-Each force of Section IV (:mod:`pyanalysis.thesis_model`) is differentiated
+Each force of Section IV (:mod:`pyanalysis.thesis.forces`) is differentiated
 analytically at constant controls with the chain rule the thesis uses,
 
     d/du = cos(alpha) d/dV - (sin(alpha)/V) d/d(alpha),
@@ -27,9 +27,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .model import AircraftData, FlightState
-from .stability import Derivatives
-from .thesis_model import ForceModel, evaluate
+from dataclasses import replace
+
+from ..derivatives import Derivatives
+from ..model import AircraftData, FlightState
+from .forces import ForceModel, evaluate
 
 __all__ = ["derivatives", "derivatives_from_model"]
 
@@ -41,12 +43,18 @@ def derivatives_from_model(fm: ForceModel, d: AircraftData, x_ref_in: float | No
     Parameters
     ----------
     fm : ForceModel
-        :func:`pyanalysis.thesis_model.evaluate` at the reference condition
+        :func:`pyanalysis.thesis.forces.evaluate` at the reference condition
         (steady: q = 0, alphadot = 0).
     d : AircraftData
+        The aircraft's data (mass, I_yy, CG).
     x_ref_in, z_ref_in : float, optional
         Moment reference [in aft of the apex, in up from the FDL]; default the CG.
         The wing-body a.c. is ``d.x_ac_in, d.z_ac_in``.
+
+    Returns
+    -------
+    Derivatives
+        Body axes, about the reference.
     """
     x_ref = d.x_cg_in if x_ref_in is None else x_ref_in
     z_ref = d.z_cg_in if z_ref_in is None else z_ref_in
@@ -107,10 +115,5 @@ def derivatives(state: FlightState, d: AircraftData, rho: float, x_ref_in: float
     -------
     Derivatives
     """
-    steady = state if state.q_rad_sec == 0.0 else _with_q(state, 0.0)
+    steady = state if state.q_rad_sec == 0.0 else replace(state, q_rad_sec=0.0)
     return derivatives_from_model(evaluate(steady, d, rho, 0.0, bleed_cost), d, x_ref_in, z_ref_in)
-
-
-def _with_q(state, q):
-    from dataclasses import replace
-    return replace(state, q_rad_sec=q)

@@ -14,24 +14,21 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy.optimize import root
 
-from .model import KTS_TO_FPS, NOZZLE_RANGE_DEG, RPM_RANGE_PCT, FlightState, ModelError, apply_state, stick_range_in
+from ..errors import ModelError, TrimError
+from ..model import FlightState, apply_state, nozzle_range_deg, rpm_range_pct, stick_range_in
+from ..units import KTS_TO_FPS
 
-__all__ = ["TrimError", "TrimResult", "CONTROL_LIMITS", "trim", "state_at"]
+__all__ = ["TrimError", "TrimResult", "control_limits", "trim", "state_at", "RESIDUALS", "RESIDUAL_UNITS"]
 
-CONTROL_LIMITS = {
-    "rpm_pct": RPM_RANGE_PCT,
-    "nozzle_deg": NOZZLE_RANGE_DEG,
-    "stick_in": stick_range_in(),
-}
-"""Travel of each trim control, read from systems/P1127-fcs.xml. The stick ends
-are where Fig. 10's gearing reaches the stabilator's +12 and -10 deg."""
+
+def control_limits() -> dict:
+    """Travel of each trim control, read from systems/P1127-fcs.xml: ``rpm_pct`` [%],
+    ``nozzle_deg`` [deg], ``stick_in`` [in] -> (min, max). The stick ends are where
+    Fig. 10's gearing reaches the stabilator's +12 and -10 deg."""
+    return {"rpm_pct": rpm_range_pct(), "nozzle_deg": nozzle_range_deg(), "stick_in": stick_range_in()}
 
 RESIDUALS = ("accelerations/udot-ft_sec2", "accelerations/wdot-ft_sec2", "accelerations/qdot-rad_sec2")
 RESIDUAL_UNITS = ("ft/s^2", "ft/s^2", "rad/s^2")
-
-
-class TrimError(RuntimeError):
-    """The trim did not converge; the message names the residuals and limits hit."""
 
 
 @dataclass
@@ -44,8 +41,18 @@ class TrimResult:
 
 
 def state_at(V_fps: float, gamma_deg: float, theta_deg: float, **kw) -> FlightState:
-    """The state at airspeed ``V_fps`` [ft/s], flight-path angle ``gamma_deg`` and
-    attitude ``theta_deg`` [deg]: alpha = theta - gamma (wings level, no wind)."""
+    """The state at an airspeed, flight-path angle and attitude: alpha = theta - gamma
+    (wings level, no wind).
+
+    Parameters
+    ----------
+    V_fps : float
+        True airspeed [ft/s].
+    gamma_deg, theta_deg : float
+        Flight-path angle and pitch attitude [deg].
+    **kw
+        Further :class:`FlightState` fields (controls, altitude, ...).
+    """
     a = np.radians(theta_deg - gamma_deg)
     return FlightState(u_fps=V_fps * np.cos(a), w_fps=V_fps * np.sin(a), theta_deg=theta_deg, **kw)
 
@@ -85,11 +92,12 @@ def trim(fdm, state: FlightState, free=("rpm_pct", "nozzle_deg", "stick_in"),
     free, targets = tuple(free), tuple(targets)
     if len(free) != len(targets):
         raise ModelError(f"{len(free)} free controls for {len(targets)} residuals")
-    unknown = [c for c in free if c not in CONTROL_LIMITS]
+    limits = control_limits()
+    unknown = [c for c in free if c not in limits]
     if unknown:
-        raise ModelError(f"cannot trim with {unknown}: choose from {sorted(CONTROL_LIMITS)}")
-    lo = np.array([CONTROL_LIMITS[c][0] for c in free])
-    hi = np.array([CONTROL_LIMITS[c][1] for c in free])
+        raise ModelError(f"cannot trim with {unknown}: choose from {sorted(limits)}")
+    lo = np.array([limits[c][0] for c in free])
+    hi = np.array([limits[c][1] for c in free])
     idx = [RESIDUALS.index(t) for t in targets]
 
     def trial(x):

@@ -1,11 +1,11 @@
 """The closed-form derivatives against Hawker Siddeley's Table I, and what the estimates cost.
 
-Table I of the thesis (``tests/data/table1_hawker_siddeley.csv``) gives Hawker
+Table I of the thesis (:mod:`pyanalysis.thesis.table1`) gives Hawker
 Siddeley's derivatives of the accelerating transition at 50-200 kt, in wind
 axes and, converted by the thesis, in body axes, both about the wing-body
 aerodynamic centre. :func:`closed_form_at_table1` evaluates the closed form at
 each row's speed and angle of attack, with the nozzle angle the accelerating
-transition (Appendix B, :func:`pyanalysis.transitions.accelerating`) has at
+transition (Appendix B, :func:`pyanalysis.thesis.transitions.accelerating`) has at
 that speed and the stick that balances the moment there.
 
 :func:`sensitivity` re-evaluates the same comparison with each estimated input
@@ -15,21 +15,19 @@ of ``docs/data-provenance.md`` at the ends of its plausible range, and
 
 from __future__ import annotations
 
-from dataclasses import asdict, replace
+from dataclasses import replace
 
 import numpy as np
 import pandas as pd
 
-from .axes import body_to_wind
-from .closed_form import derivatives
-from .model import REPO_ROOT, AircraftData, FlightState
-from .transitions import accelerating, isa_density, moment_trim_stick
+from ..model import AircraftData, FlightState
+from ..thesis.closed_form import derivatives
+from ..thesis.table1 import load_table1
+from ..thesis.transitions import accelerating, isa_density, moment_trim_stick
 
-__all__ = ["TABLE1_PATH", "load_table1", "closed_form_at_table1", "ESTIMATES", "sensitivity", "report",
-           "TARGET", "COMPARED", "xu_breakdown", "section_vi_roots",
-           "mw_cg_near"]
+__all__ = ["load_table1", "closed_form_at_table1", "ESTIMATES", "sensitivity", "report",
+           "TARGET", "COMPARED", "xu_breakdown", "section_vi_roots", "mw_cg_near"]
 
-TABLE1_PATH = REPO_ROOT / "tests" / "data" / "table1_hawker_siddeley.csv"
 COMPARED = ("Xu", "Xw", "Zu", "Zw", "Mu", "Mw")
 """Derivatives Table I gives in body axes at the a.c.; M_q is given in wind axes, equal to body M_q."""
 
@@ -40,17 +38,25 @@ H_FT = 500.0
 """Altitude of the comparison (Table I gives none; the transitions fly at 500 ft)."""
 
 
-def load_table1(path=TABLE1_PATH) -> pd.DataFrame:
-    """Table I as transcribed (columns ``*_w`` wind axes, ``*_b`` body axes at the a.c.)."""
-    return pd.read_csv(path, comment="#")
-
-
 def closed_form_at_table1(d: AircraftData, table: pd.DataFrame | None = None, theta_deg: float = 6.0,
                           rpm_pct: float = 95.0) -> pd.DataFrame:
     """Closed-form derivatives, body axes and wind axes at the a.c., at each row of Table I.
 
-    Returns a frame with V_kts, alpha_deg, nozzle_deg, stick_in and, per
-    derivative, ``<name>_b`` (body) and ``<name>_w`` (wind).
+    Parameters
+    ----------
+    d : AircraftData
+    table : pandas.DataFrame, optional
+        Rows of Table I (default all, :func:`load_table1`).
+    theta_deg : float
+        Attitude of the accelerating transition [deg].
+    rpm_pct : float
+        Engine speed [%].
+
+    Returns
+    -------
+    pandas.DataFrame
+        V_kts, alpha_deg, nozzle_deg, stick_in and, per derivative, ``<name>_b``
+        (body) and ``<name>_w`` (wind).
     """
     table = load_table1() if table is None else table
     rho = isa_density(H_FT)
@@ -63,18 +69,25 @@ def closed_form_at_table1(d: AircraftData, table: pd.DataFrame | None = None, th
         s = FlightState.from_airspeed(r.V_kts, r.alpha_deg, theta_deg=theta_deg, nozzle_deg=noz,
                                       rpm_pct=rpm_pct, flaps=1.0, downwash_schedule=0)
         stick, _ = moment_trim_stick(s, d, rho)
-        cf = asdict(derivatives(replace(s, stick_in=stick), d, rho, d.x_ac_in, d.z_ac_in))
-        wind = body_to_wind(cf, np.radians(r.alpha_deg))
+        cf = derivatives(replace(s, stick_in=stick), d, rho, d.x_ac_in, d.z_ac_in)
+        wind = cf.to_wind(np.radians(r.alpha_deg)).as_dict()
         rows.append({"V_kts": r.V_kts, "alpha_deg": r.alpha_deg, "nozzle_deg": noz, "stick_in": stick,
-                     **{f"{k}_b": v for k, v in cf.items()}, **{f"{k}_w": float(wind[k]) for k in cf}})
+                     **{f"{k}_b": v for k, v in cf.as_dict().items()}, **{f"{k}_w": v for k, v in wind.items()}})
     return pd.DataFrame(rows)
 
 
 def xu_breakdown(d: AircraftData, V_kts: float) -> dict:
     """X_u [1/s] at the Table I row ``V_kts``, split by force: intake momentum, wing-body,
     tail, and the thrust-speed slope of each stream (the chain rule of
-    :mod:`pyanalysis.closed_form`, term by term)."""
-    from .thesis_model import evaluate
+    :mod:`pyanalysis.thesis.closed_form`, term by term).
+
+    Parameters
+    ----------
+    d : AircraftData
+    V_kts : float
+        A Table I speed [kt].
+    """
+    from ..thesis.forces import evaluate
     t = load_table1()
     r = t[t.V_kts == V_kts].iloc[0]
     c = closed_form_at_table1(d, t[t.V_kts == V_kts])
@@ -108,30 +121,63 @@ def _with_station(d: AircraftData, key: str, x_in: float) -> AircraftData:
     return replace(d, stations_in={**d.stations_in, key: x_in})
 
 
+APP_A_TAIL_SPAN_IN = 0.61 * 264.42
+"""The tail span App. A's downwash estimate implies [in]: b_H/b_v = .61 with the vortex
+span b_v = 264.42 in (thesis App. A, "b_v = 264.42 in", "b_H/b_v = .61"). An
+alternative reading of the tail area, inconsistent with its A_T = 3.26
+(docs/data-provenance.md): a sensitivity case, not model data."""
+
+
+def _with_tail_span(d: AircraftData, span_in: float) -> AircraftData:
+    """The tailplane with another span at the model's chords (App. A: 67 in and 21 in):
+    S_T = span (c_r + c_t) / 2."""
+    mean_chord_in = 0.5 * (d.prop("geometry/htail-root-chord-in") + d.prop("geometry/htail-tip-chord-in"))
+    return replace(d, S_T_ft2=span_in * mean_chord_in / 144.0)
+
+
+def _with_radius_of_gyration(d: AircraftData, ratio: float) -> AircraftData:
+    """I_yy with the pitch radius of gyration at ``ratio`` of half the fuselage length."""
+    return replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (ratio / d.pitch_radius_of_gyration_ratio) ** 2)
+
+
 ESTIMATES = {
     # +-500 lb: +1000 would put the weight above the 95 % hover limit (about 13,760 lb),
     # where the accelerating transition cannot start from a hover.
     "weight -500 lb": lambda d: _with_weight(d, d.weight_lbf - 500.0),
     "weight +500 lb": lambda d: _with_weight(d, d.weight_lbf + 500.0),
-    "I_yy with k_y = 0.34 L/2": lambda d: replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (0.34 / 0.36) ** 2),
-    "I_yy with k_y = 0.38 L/2": lambda d: replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (0.38 / 0.36) ** 2),
+    # a fighter's k_y / (L/2) is 0.34-0.38 (docs/data-provenance.md)
+    "I_yy with k_y = 0.34 L/2": lambda d: _with_radius_of_gyration(d, 0.34),
+    "I_yy with k_y = 0.38 L/2": lambda d: _with_radius_of_gyration(d, 0.38),
     "hot thrust slope C5 = 0": lambda d: _with_prop(d, "propulsion/pegasus/thrust-hot-speed-slope-lbf_fps", 0.0),
     "hot thrust slope C5 = 2.37 (least squares)": lambda d: _with_prop(
         d, "propulsion/pegasus/thrust-hot-speed-slope-lbf_fps", 2.37),
     "nozzle spacing 40 in": lambda d: _with_nozzle_spacing(d, 40.0),
     "nozzle spacing 60 in": lambda d: _with_nozzle_spacing(d, 60.0),
     "intake 20 in further aft": lambda d: _with_station(d, "intake", d.stations_in["intake"] + 20.0),
-    "tail area 49.3 ft^2 (b_H/b_v)": lambda d: replace(d, S_T_ft2=49.28),
+    "tail area from App. A's b_H/b_v (49.3 ft^2)": lambda d: _with_tail_span(d, APP_A_TAIL_SPAN_IN),
     "tail a.c. 12 in forward": lambda d: _with_station(d, "tail_ac", d.stations_in["tail_ac"] - 12.0),
 }
 """Each estimated input of docs/data-provenance.md at an end of its plausible range."""
 
 
 def sensitivity(d: AircraftData, names=("Xu", "Zw", "Mq", "Xw", "Zu", "Mu", "Mw")) -> pd.DataFrame:
-    """Largest change over the Table I rows of each derivative (body axes, a.c.)
-    when one estimate moves to an end of its range, relative to the derivative's
-    largest magnitude over the rows (so that a derivative crossing zero, as M_w
-    does, gives a meaningful figure); rows are the estimates."""
+    """What each estimated input costs at the Table I rows.
+
+    Parameters
+    ----------
+    d : AircraftData
+    names : sequence of str
+        Derivatives to report.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Rows the estimates of :data:`ESTIMATES`, columns ``names``: the largest change
+        over the Table I rows of each derivative (body axes, a.c.) when one estimate
+        moves to an end of its range, relative to the derivative's largest magnitude
+        over the rows (so that a derivative crossing zero, as M_w does, gives a
+        meaningful figure).
+    """
     base = closed_form_at_table1(d)
     out = {}
     for label, change in ESTIMATES.items():
@@ -145,8 +191,24 @@ def _fmt(x, digits=4):
     return f"{x:.{digits}g}"
 
 
-def report(d: AircraftData, cf: pd.DataFrame | None = None, sens: pd.DataFrame | None = None) -> str:
-    """Markdown: the agreement with Table I, row by row, and the sensitivity table."""
+def report(d: AircraftData, cf: pd.DataFrame | None = None,
+           sens: pd.DataFrame | None = None) -> tuple[str, str, str, str]:
+    """The Markdown tables of docs/validation.md.
+
+    Parameters
+    ----------
+    d : AircraftData
+    cf : pandas.DataFrame, optional
+        :func:`closed_form_at_table1` (computed if not given).
+    sens : pandas.DataFrame, optional
+        :func:`sensitivity` (computed if not given).
+
+    Returns
+    -------
+    main, others, wind, sensitivity : str
+        X_u, Z_w, M_q against the target; the other body-axis derivatives; the wind-axis
+        ones; the sensitivity table.
+    """
     t = load_table1()
     cf = closed_form_at_table1(d, t) if cf is None else cf
     lines = ["| V kt | alpha deg | nozzle deg | " + " | ".join(
@@ -192,8 +254,13 @@ def _worst(points, lo_kts, hi_kts):
 
 def section_vi_roots(d: AircraftData) -> str:
     """Markdown: the thesis's Section VI statements on the stability roots beside this
-    model's, both transitions (the Appendix B and C ports, roots about the CG)."""
-    from .transitions import nonaccelerating
+    model's, both transitions (the Appendix B and C ports, roots about the CG).
+
+    Parameters
+    ----------
+    d : AircraftData
+    """
+    from ..thesis.transitions import nonaccelerating
     acc, non = accelerating(d), nonaccelerating(d)
 
     def worst(points, lo, hi):
@@ -237,10 +304,17 @@ def section_vi_roots(d: AircraftData) -> str:
 
 
 def mw_cg_near(d: AircraftData, V_kts: float = 110.0, cg_mac: float | None = None) -> float:
-    """M_w about the CG [1/(ft s)] on the accelerating transition at the point nearest
-    ``V_kts``; with ``cg_mac`` the CG moved to that fraction of the MAC (MAC 104.0 in,
-    its leading edge 49.27 in aft of the apex, docs/data-provenance.md)."""
+    """M_w about the CG [1/(ft s)] on the accelerating transition at the point nearest a speed.
+
+    Parameters
+    ----------
+    d : AircraftData
+    V_kts : float
+        Airspeed [kt].
+    cg_mac : float, optional
+        Move the CG to this fraction of the MAC (:meth:`AircraftData.x_at_mac_fraction`).
+    """
     if cg_mac is not None:
-        d = replace(d, x_cg_in=49.267 + cg_mac * d.c_bar_ft * 12.0)
+        d = replace(d, x_cg_in=d.x_at_mac_fraction(cg_mac))
     p = min(accelerating(d), key=lambda q: abs(q.V_kts - V_kts))
     return p.body_cg.Mw

@@ -1,4 +1,8 @@
-"""Longitudinal stability derivatives: wind/body axis conversion, moment reference shift.
+"""The longitudinal stability derivatives: one type, its axis conversion and reference shift.
+
+:class:`Derivatives` is the one representation of a set of dimensional
+derivatives in the package: the closed form and the JSBSim linearization both
+return it, the stability quartic takes it, and the tables are written from it.
 
 The thesis (AFIT GAM/AE/68-11, Winters 1968, Section IV, "Hawker Siddeley Derivatives")
 compares its derivatives with Hawker Siddeley's (Ref 2), which were given in wind axes
@@ -31,39 +35,145 @@ pitching moment M positive nose up. The same key names are used in both axis sys
 which system a mapping is in is the caller's bookkeeping (the thesis primes the wind-axis
 ones: X'_u', ...).
 
-Missing keys
-------------
-Any of the ten keys may be left out. A missing derivative is taken as NaN, so every
-result that depends on it is NaN; every result key is always returned. (In the shift of
-the moment reference a force derivative whose arm is exactly zero is not used, so e.g.
-``Xu`` may be missing when ``dz_ft == 0``.) Keys other than the ten raise ``KeyError``,
+Missing derivatives
+-------------------
+Any of the ten may be left out (Table I gives no Z_wdot, say). A missing derivative is
+NaN, so every result that depends on it is NaN. (In the shift of the moment reference a
+force derivative whose arm is exactly zero is not used, so e.g. ``Xu`` may be missing
+when ``dz_ft == 0``.) :meth:`Derivatives.from_mapping` refuses names other than the ten,
 so that a derivative this module does not transform (``Xq``, ``Xwdot``, ...) is never
-passed through untransformed by mistake.
+passed through untransformed by mistake. Values may be floats or arrays (broadcast
+together), for transforming a whole table at once.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass, fields
 
 import numpy as np
 
-__all__ = ["DERIVATIVES", "wind_to_body", "body_to_wind", "shift_moment_reference"]
+__all__ = ["DERIVATIVES", "UNITS", "Derivatives", "moment_about"]
 
 DERIVATIVES = ("Xu", "Xw", "Zu", "Zw", "Zwdot", "Zq", "Mu", "Mw", "Mwdot", "Mq")
-"""The longitudinal derivatives handled here, in the order of the thesis's equations."""
+"""The longitudinal derivatives, in the order of the thesis's equations."""
+
+UNITS = {
+    "Xu": "1/s", "Xw": "1/s", "Zu": "1/s", "Zw": "1/s", "Zwdot": "dimensionless", "Zq": "ft/s per rad/s",
+    "Mu": "1/(ft s)", "Mw": "1/(ft s)", "Mwdot": "1/ft", "Mq": "1/s",
+}
+"""Unit of each derivative (thesis Sec. IV, dimensional)."""
+
+_NAN = float("nan")
 
 
-def _read(d: Mapping) -> dict:
-    """The ten derivatives of ``d`` as float arrays, NaN where missing."""
-    unknown = [k for k in d.keys() if k not in DERIVATIVES]
-    if unknown:
-        raise KeyError(f"unknown derivative keys {unknown}; expected a subset of {DERIVATIVES}")
-    return {k: np.asarray(d[k], dtype=float) if k in d else np.float64(np.nan) for k in DERIVATIVES}
+def moment_about(X, Z, dx_ft, dz_ft):
+    """Pitching moment [ft lbf, nose up] of a force (X, Z) [lbf, body axes x forward,
+    z down] about a point ``dx_ft`` AFT of and ``dz_ft`` UP from its line of action's
+    reference point: dz X - dx Z (a lift, Z < 0, ahead of the point pitches nose up).
+
+    Parameters
+    ----------
+    X, Z : float or array_like
+        Force components [lbf] (or their derivatives).
+    dx_ft, dz_ft : float
+        Where the moment reference lies relative to the force's point of application
+        [ft]: aft (``dx_ft``) and up (``dz_ft``).
+
+    Notes
+    -----
+    The one lever-arm formula of the package: the force model's moments about the CG
+    (:mod:`pyanalysis.thesis.forces`) and :meth:`Derivatives.shift_reference` use it.
+    """
+    return dz_ft * X - dx_ft * Z
 
 
-def _out(values: dict) -> dict:
-    """Plain floats for 0-d results, arrays otherwise."""
-    return {k: (float(v) if np.ndim(v) == 0 else v) for k, v in values.items()}
+@dataclass(frozen=True)
+class Derivatives:
+    """Dimensional longitudinal stability derivatives (thesis Sec. IV-V).
+
+    X and Z derivatives are per unit mass, M derivatives per unit I_yy, as in the
+    thesis's programs (``XUM = XU*32.2/WEI``, ``MUPM = MUP/IYY``, ...). Which axes and
+    which moment reference a set is in is the caller's bookkeeping (the thesis primes
+    the wind-axis ones: X'_u', ...). Missing values are NaN; values may be arrays.
+
+    Attributes
+    ----------
+    Xu, Xw : float
+        dX/du / m, dX/dw / m [1/s].
+    Zu, Zw : float
+        dZ/du / m, dZ/dw / m [1/s].
+    Zwdot : float
+        dZ/dw_dot / m [dimensionless].
+    Zq : float
+        dZ/dq / m [ft/s per rad/s].
+    Mu, Mw : float
+        dM/du / Iyy, dM/dw / Iyy [1/(ft s)] (rad/s^2 per ft/s).
+    Mwdot : float
+        dM/dw_dot / Iyy [1/ft] (rad/s^2 per ft/s^2).
+    Mq : float
+        dM/dq / Iyy [1/s].
+    """
+
+    Xu: float = _NAN
+    Xw: float = _NAN
+    Zu: float = _NAN
+    Zw: float = _NAN
+    Zwdot: float = _NAN
+    Zq: float = _NAN
+    Mu: float = _NAN
+    Mw: float = _NAN
+    Mwdot: float = _NAN
+    Mq: float = _NAN
+
+    @classmethod
+    def from_mapping(cls, d: Mapping) -> "Derivatives":
+        """From a mapping of any subset of :data:`DERIVATIVES` (missing: NaN).
+
+        Raises
+        ------
+        KeyError
+            For a name that is not one of the ten.
+        """
+        unknown = [k for k in d.keys() if k not in DERIVATIVES]
+        if unknown:
+            raise KeyError(f"unknown derivative keys {unknown}; expected a subset of {DERIVATIVES}")
+        return cls(**{k: _value(d[k]) for k in d})
+
+    def as_dict(self) -> dict:
+        """The ten derivatives by name (floats, or arrays for array values)."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+    def to_body(self, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) -> "Derivatives":
+        """These wind-axis derivatives in body axes (same origin); see :func:`wind_to_body`."""
+        return wind_to_body(self, alpha_rad, sin_alpha=sin_alpha, cos_alpha=cos_alpha)
+
+    def to_wind(self, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) -> "Derivatives":
+        """These body-axis derivatives in wind axes (same origin); see :func:`body_to_wind`."""
+        return body_to_wind(self, alpha_rad, sin_alpha=sin_alpha, cos_alpha=cos_alpha)
+
+    def shift_reference(self, dx_ft: float, dz_ft: float = 0.0, *, mass_slug: float,
+                        Iyy_slug_ft2: float) -> "Derivatives":
+        """These body-axis derivatives about another moment reference; see
+        :func:`shift_moment_reference`."""
+        return shift_moment_reference(self, dx_ft, dz_ft, mass_slug=mass_slug, Iyy_slug_ft2=Iyy_slug_ft2)
+
+
+def _value(v):
+    a = np.asarray(v, dtype=float)
+    return float(a) if a.ndim == 0 else a
+
+
+def _read(d) -> dict:
+    """The ten derivatives of ``d`` (a Derivatives or a mapping) as float arrays, NaN where missing."""
+    if not isinstance(d, Derivatives):
+        d = Derivatives.from_mapping(d)
+    return {k: np.asarray(v, dtype=float) for k, v in d.as_dict().items()}
+
+
+def _out(values: dict) -> Derivatives:
+    """A Derivatives of plain floats for 0-d results, arrays otherwise."""
+    return Derivatives(**{k: _value(values[k]) for k in DERIVATIVES})
 
 
 def _sin_cos(alpha_rad, sin_alpha, cos_alpha):
@@ -92,7 +202,7 @@ def _rotate(p: dict, s, c) -> dict:
     }
 
 
-def wind_to_body(d: Mapping, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) -> dict:
+def wind_to_body(d, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) -> Derivatives:
     """Convert longitudinal derivatives from wind axes to body axes (same origin).
 
     Implements the conversion of the thesis, AFIT GAM/AE/68-11 (Winters 1968), Section IV,
@@ -101,7 +211,7 @@ def wind_to_body(d: Mapping, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) 
 
     Parameters
     ----------
-    d : mapping
+    d : Derivatives or mapping
         Wind-axis derivatives (the thesis's primed X'_u', ...), any subset of
         :data:`DERIVATIVES`: ``Xu, Xw, Zu, Zw`` [1/s], ``Zwdot`` [-], ``Zq``
         [ft/s per rad/s], ``Mu, Mw`` [1/(ft s)], ``Mwdot`` [1/ft], ``Mq`` [1/s]. Values may
@@ -118,8 +228,8 @@ def wind_to_body(d: Mapping, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) 
 
     Returns
     -------
-    dict
-        Body-axis derivatives, all ten keys, same units; floats for scalar input.
+    Derivatives
+        Body-axis derivatives, same units; floats for scalar input.
 
     Notes
     -----
@@ -169,7 +279,7 @@ def wind_to_body(d: Mapping, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) 
     return _out({k: out[k] for k in DERIVATIVES})
 
 
-def body_to_wind(d: Mapping, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) -> dict:
+def body_to_wind(d, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) -> Derivatives:
     """Convert longitudinal derivatives from body axes to wind axes (same origin).
 
     The inverse of :func:`wind_to_body` (AFIT GAM/AE/68-11, Section IV, "Hawker Siddeley
@@ -177,7 +287,7 @@ def body_to_wind(d: Mapping, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) 
 
     Parameters
     ----------
-    d : mapping
+    d : Derivatives or mapping
         Body-axis derivatives, any subset of :data:`DERIVATIVES`, units as in
         :func:`wind_to_body`. Missing keys are NaN; unknown keys raise ``KeyError``.
     alpha_rad : float or array_like, optional
@@ -187,8 +297,8 @@ def body_to_wind(d: Mapping, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) 
 
     Returns
     -------
-    dict
-        Wind-axis derivatives, all ten keys, same units.
+    Derivatives
+        Wind-axis derivatives, same units.
 
     Notes
     -----
@@ -210,8 +320,8 @@ def body_to_wind(d: Mapping, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) 
     return _out({k: out[k] for k in DERIVATIVES})
 
 
-def shift_moment_reference(d: Mapping, dx_ft: float, dz_ft: float = 0.0, *,
-                           mass_slug: float, Iyy_slug_ft2: float) -> dict:
+def shift_moment_reference(d, dx_ft: float, dz_ft: float = 0.0, *,
+                           mass_slug: float, Iyy_slug_ft2: float) -> Derivatives:
     """Move the moment reference point of a set of body-axis derivatives.
 
     The thesis computes its derivatives about a moment reference centre ``H1`` aft of the
@@ -221,7 +331,7 @@ def shift_moment_reference(d: Mapping, dx_ft: float, dz_ft: float = 0.0, *,
 
     Parameters
     ----------
-    d : mapping
+    d : Derivatives or mapping
         Body-axis derivatives about the old reference point, any subset of
         :data:`DERIVATIVES`: ``Xu, Xw, Zu, Zw`` [1/s], ``Zwdot`` [-], ``Zq``
         [ft/s per rad/s], ``Mu, Mw`` [1/(ft s)], ``Mwdot`` [1/ft], ``Mq`` [1/s].
@@ -238,8 +348,8 @@ def shift_moment_reference(d: Mapping, dx_ft: float, dz_ft: float = 0.0, *,
 
     Returns
     -------
-    dict
-        Derivatives about the new point, all ten keys. The X and Z ones are unchanged.
+    Derivatives
+        Derivatives about the new point. The X and Z ones are unchanged.
 
     Notes
     -----
@@ -268,12 +378,12 @@ def shift_moment_reference(d: Mapping, dx_ft: float, dz_ft: float = 0.0, *,
     p = _read(d)
     k = mass_slug / Iyy_slug_ft2
 
-    def arm_term(arm, f):
-        return 0.0 if arm == 0 else arm * f
+    def arm(X, Z):  # a force derivative whose arm is exactly zero is not used (may be NaN)
+        return moment_about(0.0 if dz_ft == 0 else X, 0.0 if dx_ft == 0 else Z, dx_ft, dz_ft)
 
     out = dict(p)
-    out["Mu"] = p["Mu"] + k * (arm_term(dz_ft, p["Xu"]) - arm_term(dx_ft, p["Zu"]))
-    out["Mw"] = p["Mw"] + k * (arm_term(dz_ft, p["Xw"]) - arm_term(dx_ft, p["Zw"]))
-    out["Mwdot"] = p["Mwdot"] - k * arm_term(dx_ft, p["Zwdot"])
-    out["Mq"] = p["Mq"] - k * arm_term(dx_ft, p["Zq"])
+    out["Mu"] = p["Mu"] + k * arm(p["Xu"], p["Zu"])
+    out["Mw"] = p["Mw"] + k * arm(p["Xw"], p["Zw"])
+    out["Mwdot"] = p["Mwdot"] + k * arm(0.0, p["Zwdot"])
+    out["Mq"] = p["Mq"] + k * arm(0.0, p["Zq"])
     return _out(out)

@@ -67,8 +67,9 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from scipy.optimize import root
 
-from .model import FlightState, ModelError, apply_state
-from .trim import CONTROL_LIMITS, RESIDUAL_UNITS, RESIDUALS, TrimError
+from ..errors import ModelError, TrimError
+from ..model import FlightState, apply_state
+from .trim import RESIDUAL_UNITS, RESIDUALS, control_limits
 
 __all__ = [
     "REFERENCE_NOZZLE_DEG",
@@ -187,13 +188,14 @@ def level_trim(fdm, V_kts: float, nozzle_deg: float = 0.0, h_ft: float = 500.0, 
 
     Raises
     ------
-    pyanalysis.trim.TrimError
+    pyanalysis.errors.TrimError
         If no start gives residuals below ``tol`` with rpm within 50-100 %,
-        stick within its travel (trim.CONTROL_LIMITS) and, if required, the
+        stick within its travel (trim.control_limits()) and, if required, the
         airfoils flying. The message gives the best attempt's residuals and
         the checks it failed.
     """
-    checks = {"rpm_pct": CONTROL_LIMITS["rpm_pct"], "stick_in": CONTROL_LIMITS["stick_in"]}
+    limits = control_limits()
+    checks = {"rpm_pct": limits["rpm_pct"], "stick_in": limits["stick_in"]}
 
     def f(x):
         return trim_residuals(fdm, _level_state(V_kts, x, nozzle_deg, h_ft, flaps))
@@ -424,7 +426,7 @@ def jsbsim_longitudinal_A(fdm, state: FlightState | None = None, *, downwash_lag
 
     Raises
     ------
-    pyanalysis.model.ModelError
+    pyanalysis.errors.ModelError
         If the FDM has no engine, or FGLinearization's states or units are not
         the expected ones.
     """

@@ -1,0 +1,87 @@
+"""The command-line tools, and the plumbing they share: one-line errors, exit codes.
+
+Each tool is a module here with a ``main(argv)`` (``scripts/*.py`` are thin
+entry points to them). Bad arguments exit 2 with one line (``prog: error:
+...``), never a usage dump or a traceback; an output path that cannot be
+written is refused before any work; a model error (a trim that does not
+converge, a state outside the model's range) exits 1 with one line naming it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+from ..errors import ModelError
+
+__all__ = ["OneLineParser", "positive", "run", "writable_folder"]
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse with a one-line error and exit code 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def positive(name: str):
+    """An argparse type: a float > 0, with a one-line error naming the option.
+
+    Parameters
+    ----------
+    name : str
+        The option's name, for the message.
+    """
+    def parse(text):
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}")
+        if not (v > 0 and math.isfinite(v)):
+            raise argparse.ArgumentTypeError(f"{name} must be a positive finite number, got {text}")
+        return v
+    return parse
+
+
+def writable_folder(ap: argparse.ArgumentParser, option: str, path: Path) -> Path:
+    """Check, before any work, that ``path`` is or can be made a writable folder; else
+    exit 2 with one line naming ``option``.
+
+    Parameters
+    ----------
+    ap : argparse.ArgumentParser
+        The tool's parser (its ``error`` gives the one line).
+    option : str
+        The option's name, for the message.
+    path : Path
+    """
+    from ..report.export import check_writable
+    try:
+        return check_writable(path)
+    except OSError as e:
+        ap.error(f"{option} {path}: {e.strerror or e}")
+
+
+def run(main, prog: str) -> int:
+    """Call ``main()``; model and trim errors become one line on stderr and exit code 1.
+
+    Parameters
+    ----------
+    main : callable
+        The tool's main, called without arguments.
+    prog : str
+        The tool's name, for the message.
+    """
+    try:
+        return main()
+    except ModelError as e:
+        print(f"{prog}: {e}", file=sys.stderr)
+        return 1
+    except OSError as e:  # an output folder that cannot be written, say
+        print(f"{prog}: {e.strerror or e}: {e.filename or ''}".rstrip(": "), file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"{prog}: interrupted", file=sys.stderr)
+        return 130

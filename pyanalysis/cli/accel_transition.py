@@ -1,0 +1,141 @@
+"""``accel_transition.py``: the accelerating transition flown in JSBSim, linearized, against the thesis.
+
+Flies scripts/accel_transition.xml (hover at 500 ft, 95 % RPM, attitude hold
+6 deg, nozzles retracting at 3.5 deg/s), linearizes the FDM at every 10 kt and
+at each Table I speed it reaches, evaluates the thesis's closed form at the same
+states, and writes timeseries.csv, derivatives.csv, roots.csv,
+table1_comparison.md and figures to --out.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from . import OneLineParser, positive, run, writable_folder
+
+PROG = "accel_transition.py"
+
+
+def summary(tr, derivs, roots) -> str:
+    """The printed summary: end of the transition, maximum alpha, the FGLinearization
+    cross-check, the worst instability and where the roots turn stable.
+
+    Parameters
+    ----------
+    tr : pyanalysis.fdm.transitions.Transition
+    derivs, roots : pandas.DataFrame
+        derivatives.csv and roots.csv.
+    """
+    import numpy as np
+    import pandas as pd
+
+    ts = tr.timeseries
+    end = ts.iloc[-1]
+    flying = ts[ts.t_s > 0]
+    amax = flying.loc[flying.alpha_deg.idxmax()]
+    js = roots[roots.source == "jsbsim"]
+    unstable = js[js.re > 0]
+    lines = [f"end of transition (nozzles at 0 deg): t = {end.t_s:.1f} s, V = {end.V_kts:.1f} kt, "
+             f"alpha = {end.alpha_deg:.2f} deg, climb angle = {end.gamma_deg:.2f} deg",
+             f"maximum alpha {amax.alpha_deg:.2f} deg at {amax.V_kts:.0f} kt (t = {amax.t_s:.1f} s)"]
+    fg = roots[roots.source == "fglinearization"]
+    if len(fg):
+        def fastest(r):  # the fastest oscillatory mode's frequency at each point, rad/s
+            osc = r[r.im > 0]
+            return pd.Series(np.hypot(osc.re, osc.im).to_numpy(), index=osc.point).groupby(level=0).max()
+
+        a, b = fastest(js), fastest(fg)
+        common = a.index.intersection(b.index)
+        if len(common):
+            diff = np.abs(a[common] - b[common]) / b[common]
+            V = js.groupby("point").V_kts.first()
+            lines.append(f"FGLinearization cross-check above 30 kt: fastest mode's frequency within "
+                         f"{diff.median():.1%} (median), {diff.max():.1%} (worst, {V[diff.idxmax()]:.0f} kt)")
+    if len(unstable):
+        worst = unstable.loc[unstable.t_double_s.idxmin()]
+        lines.append(f"worst time to double amplitude {worst.t_double_s:.2f} s at {worst.V_kts:.0f} kt "
+                     f"({worst['mode']})")
+        speeds = np.sort(js.V_kts.unique())
+        bad = np.sort(unstable.V_kts.unique())
+        stable_from = speeds[speeds > bad.max()]
+        lines.append(f"every root stable from {stable_from.min():.0f} kt" if len(stable_from)
+                     else "an unstable root remains at the end of the transition")
+    else:
+        lines.append("every root stable at every linearization point")
+    return "\n".join(lines)
+
+
+def parser() -> OneLineParser:
+    """The command's argument parser (its limits read from the model's XML)."""
+    from ..fdm.transitions import minimum_rate_dps
+    from ..model import nozzle_range_deg
+
+    lo, hi = nozzle_range_deg()
+    ap = OneLineParser(prog=PROG, description="Fly the P.1127's accelerating transition (GAM/AE/68-11 App. B) in "
+                                              "JSBSim, linearize it, and compare with the thesis's closed form "
+                                              "and Hawker Siddeley's Table I.")
+    ap.add_argument("--out", type=Path, default=Path("out/accel_transition"), help="output folder")
+    ap.add_argument("--rate", type=positive("--rate"), default=3.5,
+                    help="nozzle retraction rate, deg/s (3.5); at least the start angle over the script's end "
+                         f"time ({minimum_rate_dps():.2f} deg/s from the hover angle)")
+    ap.add_argument("--nozzle0", type=float, default=None,
+                    help=f"start nozzle angle, deg, within the actuator's travel ({lo:g}-{hi:g}; "
+                         "default: the hover angle, thrust vertical)")
+    ap.add_argument("--no-figures", action="store_true", help="skip the figures")
+    ap.add_argument("--quiet", action="store_true", help="no progress line")
+    return ap
+
+
+def main(argv=None) -> int:
+    """Run the command; returns the exit code.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments (default ``sys.argv[1:]``).
+    """
+    from ..fdm.transitions import minimum_rate_dps
+    from ..model import nozzle_range_deg
+
+    ap = parser()
+    args = ap.parse_args(argv)
+    lo, hi = nozzle_range_deg()
+    if args.nozzle0 is not None and not lo <= args.nozzle0 <= hi:
+        ap.error(f"--nozzle0 {args.nozzle0:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
+    slowest = minimum_rate_dps(nozzle0_deg=args.nozzle0)
+    if args.rate < slowest:
+        ap.error(f"--rate {args.rate:g} deg/s is too slow: the script runs at most its end time, "
+                 f"which needs at least {slowest:.3g} deg/s from this start angle")
+    out = writable_folder(ap, "--out", args.out)
+
+    import pandas as pd
+
+    from ..fdm.transitions import TIMESERIES_UNITS, Progress, fly_accelerating
+    from ..report.export import (HS_NOTE, ROOT_UNITS, UNITS, derivative_table, hawker_siddeley_table, root_table,
+                                 table1_markdown, write_csv)
+
+    t0 = time.perf_counter()
+    progress = Progress(PROG, enabled=not args.quiet)
+    tr = fly_accelerating(rate_dps=args.rate, nozzle0_deg=args.nozzle0, progress=progress)
+    derivs = pd.concat([derivative_table(tr.points), hawker_siddeley_table(tr.points)], ignore_index=True)
+    roots = root_table(tr.points)
+    write_csv(tr.timeseries, out / "timeseries.csv", TIMESERIES_UNITS, "P.1127 accelerating transition in JSBSim")
+    write_csv(derivs, out / "derivatives.csv", UNITS, "P.1127 accelerating transition: derivatives",
+              notes=(HS_NOTE,))
+    write_csv(roots, out / "roots.csv", ROOT_UNITS, "P.1127 accelerating transition: roots about the CG")
+    (out / "table1_comparison.md").write_text(table1_markdown(derivs) + "\n")
+    if not args.no_figures:
+        progress("drawing figures")
+        from ..report.plots import transition_figures
+        transition_figures(tr.timeseries, derivs, roots, out / "figures", transition="accelerating")
+    progress.done()
+    print(summary(tr, derivs, roots))
+    print(f"wrote {out}/ (timeseries.csv, derivatives.csv, roots.csv, table1_comparison.md"
+          f"{'' if args.no_figures else ', figures/'}) in {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
+def cli() -> int:
+    """Console entry point."""
+    return run(main, PROG)

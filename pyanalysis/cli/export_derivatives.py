@@ -1,0 +1,59 @@
+"""``export_derivatives.py``: the thesis's closed-form derivatives and roots along a transition, as CSV.
+
+The thesis's own transition programs (Apps. B and C, ported onto the model's
+data, :mod:`pyanalysis.thesis.transitions`), not the FDM.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from . import OneLineParser, positive, run, writable_folder
+
+PROG = "export_derivatives.py"
+
+
+def main(argv=None) -> int:
+    """Run the command; returns the exit code.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments (default ``sys.argv[1:]``).
+    """
+    ap = OneLineParser(prog=PROG,
+                       description="Closed-form derivatives (thesis Sec. IV) and roots (Sec. V) along the thesis's "
+                                   "accelerating (App. B) or nonaccelerating (App. C) transition, as CSV.")
+    ap.add_argument("--transition", required=True, choices=["accelerating", "nonaccelerating"])
+    ap.add_argument("--out", required=True, type=Path, help="derivatives CSV to write")
+    ap.add_argument("--roots", type=Path, help="also write the roots to this CSV")
+    ap.add_argument("--dt", type=positive("--dt"), default=1.0, help="accelerating: Euler step, s (thesis 1 s)")
+    ap.add_argument("--rate", type=positive("--rate"), default=3.5,
+                    help="accelerating: nozzle rate, deg/s (thesis 3.5)")
+    ap.add_argument("--dv", type=positive("--dv"), default=10.0, help="nonaccelerating: speed step, ft/s (thesis 10)")
+    args = ap.parse_args(argv)
+    for option, path in (("--out", args.out), ("--roots", args.roots)):
+        if path is not None:
+            if path.is_dir():
+                ap.error(f"{option} {path}: is a folder, not a file")
+            writable_folder(ap, option, path.parent if str(path.parent) else Path("."))
+
+    from ..model import aircraft_data, load_fdm
+    from ..report.export import ROOT_UNITS, UNITS, derivative_table, root_table, write_csv
+    from ..thesis.transitions import accelerating, nonaccelerating
+
+    d = aircraft_data(load_fdm())
+    pts = (accelerating(d, rate_dps=args.rate, dt=args.dt) if args.transition == "accelerating"
+           else nonaccelerating(d, dV_fps=args.dv))
+    title = f"P.1127 {args.transition} transition, closed-form derivatives (GAM/AE/68-11 Sec. IV)"
+    write_csv(derivative_table(pts), args.out, UNITS, title)
+    print(f"wrote {args.out} ({len(pts)} points)")
+    if args.roots:
+        write_csv(root_table(pts), args.roots, ROOT_UNITS, title.replace("derivatives", "roots about the CG"))
+        print(f"wrote {args.roots}")
+    return 0
+
+
+def cli() -> int:
+    """Console entry point."""
+    return run(main, PROG)

@@ -1,0 +1,66 @@
+"""``hover.py``: trim the P.1127 in the hover at 500 ft in JSBSim, then fly with the attitude hold."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from . import OneLineParser, positive, run, writable_folder
+
+PROG = "hover.py"
+
+COLUMNS = {
+    "t_s": ("simulation/sim-time-sec", "s"), "h_ft": ("position/h-sl-ft", "ft"),
+    "theta_deg": ("attitude/theta-deg", "deg"), "u_fps": ("velocities/u-fps", "ft/s, body x forward"),
+    "w_fps": ("velocities/w-fps", "ft/s, body z down"), "stick_in": ("fcs/stick-pos-in", "in, positive forward"),
+    "rcs_moment_lbft": ("rcs/moment-lbft", "ft lbf, nose up"),
+}
+"""timeseries.csv columns: the JSBSim property behind each and its unit."""
+
+
+def main(argv=None) -> int:
+    """Run the command; returns the exit code.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments (default ``sys.argv[1:]``).
+    """
+    ap = OneLineParser(prog=PROG, description="Trim the P.1127 in the hover and fly it with the attitude hold.")
+    ap.add_argument("--duration", type=positive("--duration"), default=30.0,
+                    help="flight time after the trim, s (default 30)")
+    ap.add_argument("--out", type=Path, default=Path("out/hover"),
+                    help="output folder, created if needed (default out/hover)")
+    args = ap.parse_args(argv)
+    out = writable_folder(ap, "--out", args.out)
+
+    from dataclasses import replace
+
+    import pandas as pd
+
+    from ..fdm.trim import trim
+    from ..fdm.transitions import hover_nozzle_deg
+    from ..model import FlightState, apply_state, load_fdm, neutral_stick_in
+    from ..report.export import write_csv
+
+    fdm = load_fdm()
+    hover = trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=hover_nozzle_deg(6.0), rpm_pct=92.0,
+                                  stick_in=neutral_stick_in()))
+    c = hover.controls
+    print(f"hover trim at 500 ft, attitude 6 deg: {c['rpm_pct']:.2f} % RPM, nozzles {c['nozzle_deg']:.2f} deg, "
+          f"stick {c['stick_in']:+.3f} in (residuals {max(abs(hover.residuals)):.1e})")
+
+    apply_state(fdm, replace(hover.state, attitude_hold=True, theta_ref_deg=6.0))
+    rows = []
+    while fdm["simulation/sim-time-sec"] < args.duration:
+        fdm.run()
+        rows.append({k: fdm[p] for k, (p, _) in COLUMNS.items()})
+    path = write_csv(pd.DataFrame(rows), out / "timeseries.csv", {k: u for k, (_, u) in COLUMNS.items()},
+                     "P.1127 hover at 500 ft with the attitude hold, JSBSim")
+    print(f"after {args.duration:g} s: h = {fdm['position/h-sl-ft']:.1f} ft, "
+          f"theta = {fdm['attitude/theta-deg']:.2f} deg; wrote {path}")
+    return 0
+
+
+def cli() -> int:
+    """Console entry point."""
+    return run(main, PROG)

@@ -1,0 +1,101 @@
+"""``steady_transition.py``: the nonaccelerating transition trimmed in JSBSim, linearized, against the closed form.
+
+Level flight at alpha 6 deg for V = 0, 10, 20 ... ft/s (GAM/AE/68-11, App. C):
+the FDM is trimmed for engine speed, nozzle angle and stick at each speed until
+the nozzles reach 0 deg, then linearized; the thesis's closed form is evaluated
+at the same states. Writes timeseries.csv (one row per trim), derivatives.csv,
+roots.csv, table1_comparison.md and figures to --out.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+from . import OneLineParser, positive, run, writable_folder
+
+PROG = "steady_transition.py"
+
+
+def main(argv=None) -> int:
+    """Run the command; returns the exit code.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments (default ``sys.argv[1:]``).
+    """
+    from ..fdm.transitions import DV_RANGE_FPS
+    from ..model import declared
+
+    dv_lo, dv_hi = DV_RANGE_FPS
+    ap = OneLineParser(prog=PROG, description="Trim the P.1127's nonaccelerating transition (GAM/AE/68-11 "
+                                              "App. C) in JSBSim, linearize each point, and compare with the "
+                                              "thesis's closed form.")
+    ap.add_argument("--out", type=Path, default=Path("out/steady_transition"), help="output folder")
+    ap.add_argument("--dv", type=positive("--dv"), default=10.0,
+                    help=f"speed step, ft/s (10), within {dv_lo:g}-{dv_hi:g}")
+    ap.add_argument("--alpha", type=float, default=6.0,
+                    help="angle of attack, deg (6); within the linear lift range with flaps 50")
+    ap.add_argument("--no-figures", action="store_true", help="skip the figures")
+    ap.add_argument("--quiet", action="store_true", help="no progress line")
+    args = ap.parse_args(argv)
+    lo, hi = (math.degrees(declared(f"aero/alpha-{e}-flaps50-rad")) for e in ("min", "max"))
+    if not lo <= args.alpha <= hi:
+        ap.error(f"--alpha {args.alpha:g} deg is outside the linear lift range with flaps 50 ({lo:.1f} to {hi:.1f} deg)")
+    if not dv_lo <= args.dv <= dv_hi:
+        ap.error(f"--dv {args.dv:g} ft/s is outside {dv_lo:g} to {dv_hi:g} ft/s "
+                 f"(the thesis steps 10 ft/s; a smaller step means more trims than the transition needs)")
+    out = writable_folder(ap, "--out", args.out)
+
+    import pandas as pd
+
+    from ..fdm.transitions import TIMESERIES_UNITS, Progress, fly_steady
+    from ..units import KTS_TO_FPS
+    from ..report.export import (HS_NOTE, ROOT_UNITS, UNITS, derivative_table, hawker_siddeley_table, root_table,
+                                 table1_markdown, write_csv)
+
+    t0 = time.perf_counter()
+    progress = Progress(PROG, enabled=not args.quiet)
+    tr = fly_steady(dV_fps=args.dv, alpha_deg=args.alpha, progress=progress)
+    derivs = derivative_table(tr.points)
+    roots = root_table(tr.points)
+    units = dict(TIMESERIES_UNITS)
+    units.update(t_s="s (empty: steady points)", trim_residual_max="largest |udot|, |wdot| "
+                 "[ft/s^2] or |qdot| [rad/s^2] of the trim")
+    write_csv(tr.timeseries, out / "timeseries.csv", units, "P.1127 nonaccelerating transition trimmed in JSBSim")
+    write_csv(derivs, out / "derivatives.csv", UNITS, "P.1127 nonaccelerating transition: derivatives")
+    write_csv(roots, out / "roots.csv", ROOT_UNITS, "P.1127 nonaccelerating transition: roots about the CG")
+    # Table I is Hawker Siddeley's accelerating transition: beside this one's points at
+    # the nearest speeds it compares two different flights (alpha 6 deg here).
+    nearest = {float(v): min(tr.points, key=lambda p: abs(p.V_kts - v)) for v in pd.unique(
+        hawker_siddeley_table().V_kts)}
+    hs = hawker_siddeley_table()
+    hs["point"] = [nearest[float(v)].point_id if abs(nearest[float(v)].V_kts - v) <= args.dv / KTS_TO_FPS else pd.NA
+                   for v in hs.V_kts]
+    (out / "table1_comparison.md").write_text(
+        "Hawker Siddeley's Table I is of the accelerating transition; the points here are the nonaccelerating "
+        "transition's nearest speeds (within one speed step), at alpha 6 deg.\n\n"
+        + table1_markdown(pd.concat([derivs, hs], ignore_index=True)) + "\n")
+    if not args.no_figures:
+        progress("drawing figures")
+        from ..report.plots import transition_figures
+        transition_figures(tr.timeseries, pd.concat([derivs, hs], ignore_index=True), roots, out / "figures",
+                           transition="nonaccelerating")
+    progress.done()
+    ts = tr.timeseries
+    js = roots[roots.source == "jsbsim"]
+    unstable = js[js.re > 0]
+    print(f"wing-borne at {ts.V_kts.iloc[-1]:.1f} kt (nozzles {ts.nozzle_deg.iloc[-1]:.1f} deg, "
+          f"{ts.rpm_pct.iloc[-1]:.1f} % RPM); {len(ts)} trims, largest residual {ts.trim_residual_max.max():.1e}")
+    if len(unstable):
+        w = unstable.loc[unstable.t_double_s.idxmin()]
+        print(f"worst time to double amplitude {w.t_double_s:.2f} s at {w.V_kts:.0f} kt ({w['mode']})")
+    print(f"wrote {out}/ in {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
+def cli() -> int:
+    """Console entry point."""
+    return run(main, PROG)

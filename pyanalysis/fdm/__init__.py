@@ -1,0 +1,8 @@
+"""The flight-dynamics pipeline: the P.1127 in JSBSim, trimmed, flown and linearized.
+
+Modules: :mod:`~pyanalysis.fdm.trim` (hover to wing-borne trim on JSBSim's own
+accelerations), :mod:`~pyanalysis.fdm.linearize` (central differences of
+JSBSim's forces), :mod:`~pyanalysis.fdm.fglinearization` (JSBSim's own
+linearizer, a cross-check), :mod:`~pyanalysis.fdm.transitions` (the two
+transitions in the FDM).
+"""

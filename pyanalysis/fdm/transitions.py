@@ -1,0 +1,434 @@
+"""The P.1127's transitions flown and trimmed in the JSBSim FDM, with linearizations.
+
+* :func:`fly_accelerating` runs ``scripts/accel_transition.xml`` (the thesis's
+  accelerating transition: 95 % RPM, attitude hold 6 deg, nozzles retracting at
+  3.5 deg/s from the hover) and samples the trajectory; at every 10 kt and at
+  each Table I speed it linearizes the FDM about the instantaneous state,
+  quasi-steadily as the thesis does (q and alphadot taken as zero: "the forces
+  and moments are assumed to be those that would be on the vehicle in
+  unaccelerated flight at the same point", Appendix B).
+* :func:`fly_steady` trims the FDM in level flight at alpha 6 deg for V = 0, 10,
+  20 ... ft/s (the nonaccelerating transition of Appendix C) for RPM, nozzle
+  angle and stick, until the nozzles reach 0 deg, and linearizes each point.
+
+At every point the closed form (:mod:`pyanalysis.thesis.closed_form`) is evaluated at
+the same state, and the roots of both about the CG are found
+(:mod:`pyanalysis.stability`).
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..errors import ModelError, TrimError
+from ..model import (AircraftData, FlightState, aircraft_data, apply_state, jsbsim_root, load_fdm, neutral_stick_in,
+                     nozzle_range_deg)
+from ..stability import modes, roots
+from ..thesis.closed_form import derivatives_from_model
+from ..thesis.forces import evaluate
+from ..thesis.table1 import table1_speeds_kts
+from ..units import KTS_TO_FPS
+from .linearize import linearize_at
+from .trim import state_at, trim
+
+__all__ = ["SamplePoint", "Transition", "fly_accelerating", "fly_steady", "Progress",
+           "TIMESERIES", "TIMESERIES_UNITS", "DV_RANGE_FPS", "minimum_rate_dps", "hover_nozzle_deg", "script_end_s"]
+
+TIMESERIES = {
+    "t_s": "simulation/sim-time-sec", "V_kts": "velocities/vtrue-kts", "alpha_deg": "aero/alpha-deg",
+    "gamma_deg": "flight-path/gamma-deg", "theta_deg": "attitude/theta-deg", "nozzle_deg": "fcs/nozzle-pos-deg",
+    "rpm_pct": "propulsion/pegasus/rpm-pct", "stick_in": "fcs/stick-pos-in",
+    "tail_incidence_deg": "fcs/tail-incidence-deg", "rcs_moment_lbft": "rcs/moment-lbft",
+    "thrust_cold_lbf": "propulsion/pegasus/thrust-cold-lbf", "thrust_hot_lbf": "propulsion/pegasus/thrust-hot-lbf",
+    "h_ft": "position/h-sl-ft", "q_deg_sec": "velocities/q-rad_sec",
+}
+"""timeseries.csv columns and the JSBSim properties behind them (q in rad/s, converted)."""
+TIMESERIES_UNITS = {
+    "t_s": "s", "V_kts": "kt", "alpha_deg": "deg", "gamma_deg": "deg", "theta_deg": "deg", "nozzle_deg": "deg",
+    "rpm_pct": "% of maximum engine speed", "stick_in": "in, positive forward", "tail_incidence_deg": "deg",
+    "rcs_moment_lbft": "ft lbf, nose up", "thrust_cold_lbf": "lbf", "thrust_hot_lbf": "lbf", "h_ft": "ft",
+    "q_deg_sec": "deg/s",
+}
+"""Units of the timeseries.csv columns, for the CSV header."""
+
+
+class Progress:
+    """A one-line progress report on stderr (rewritten in place on a terminal)."""
+
+    def __init__(self, label: str, enabled: bool = True):
+        self.label, self.enabled = label, enabled
+        self.tty = sys.stderr.isatty()
+        self._last = ""
+
+    def __call__(self, text: str) -> None:
+        if not self.enabled:
+            return
+        line = f"{self.label}: {text}"
+        if self.tty:
+            sys.stderr.write("\r" + line.ljust(len(self._last)))
+            sys.stderr.flush()
+        elif line != self._last:
+            sys.stderr.write(line + "\n")
+        self._last = line
+
+    def done(self) -> None:
+        if self.enabled and self.tty:
+            sys.stderr.write("\n")
+
+
+@dataclass
+class SamplePoint:
+    """A linearization point: the state and the derivatives and roots of each source.
+
+    Attributes
+    ----------
+    point_id : int
+        Index of the point along its transition (joins the rows of every source).
+    target_kts : float
+        The speed [kt] the point was taken at (a multiple of the sampling step, or
+        a Table I speed); the state's own airspeed is within one time step of it.
+    state : FlightState
+    derivs : dict
+        (source, axes) -> Derivatives; sources ``jsbsim`` and ``closed_form``,
+        axes ``body_cg`` and ``body_ac``.
+    roots : dict
+        source -> complex roots about the CG [1/s].
+    fglin : ndarray or None
+        JSBSim FGLinearization's eigenvalues [1/s], if taken.
+    """
+
+    point_id: int
+    target_kts: float
+    state: FlightState
+    derivs: dict
+    roots: dict
+    fglin: np.ndarray | None = None
+
+    @property
+    def V_kts(self) -> float:
+        """True airspeed [kt]."""
+        return self.state.V_fps / KTS_TO_FPS
+
+    @property
+    def alpha_deg(self) -> float:
+        """Angle of attack [deg]."""
+        return float(np.degrees(self.state.alpha_rad))
+
+    @property
+    def theta_deg(self) -> float:
+        """Pitch attitude [deg]."""
+        return self.state.theta_deg
+
+    @property
+    def nozzle_deg(self) -> float:
+        """Nozzle angle [deg]."""
+        return self.state.nozzle_deg
+
+    def root_sets(self) -> dict:
+        """source -> roots, with ``fglinearization`` where it was taken."""
+        sets = dict(self.roots)
+        if self.fglin is not None:
+            sets["fglinearization"] = self.fglin
+        return sets
+
+
+@dataclass
+class Transition:
+    """A transition flown or trimmed in JSBSim.
+
+    Attributes
+    ----------
+    name : str
+        ``accelerating`` or ``nonaccelerating``.
+    timeseries : pandas.DataFrame
+        Columns of :data:`TIMESERIES` (units :data:`TIMESERIES_UNITS`).
+    points : list of SamplePoint
+    """
+
+    name: str
+    timeseries: pd.DataFrame
+    points: list = field(default_factory=list)
+
+
+def _snapshot(fdm) -> dict:
+    row = {k: fdm[p] for k, p in TIMESERIES.items()}
+    row["q_deg_sec"] = np.degrees(row["q_deg_sec"])
+    return row
+
+
+def _state_of(fdm) -> FlightState:
+    """The FDM's current state as a FlightState with the controls frozen (q = 0: quasi-steady)."""
+    return FlightState(u_fps=fdm["velocities/u-aero-fps"], w_fps=fdm["velocities/w-aero-fps"],
+                       theta_deg=fdm["attitude/theta-deg"], q_rad_sec=0.0, h_ft=fdm["position/h-sl-ft"],
+                       nozzle_deg=float(np.clip(fdm["fcs/nozzle-pos-deg"], *nozzle_range_deg())),
+                       stick_in=fdm["fcs/stick-pos-in"], rpm_pct=fdm["fcs/rpm-cmd-pct"],
+                       flaps=fdm["fcs/flap-cmd-norm"], downwash_schedule=int(round(fdm["aero/downwash-schedule"])))
+
+
+def _linearize_point(fdm, d: AircraftData, state: FlightState, point_id: int, target_kts: float,
+                     fglin: bool) -> SamplePoint:
+    apply_state(fdm, state)
+    rho = fdm["atmosphere/rho-slugs_ft3"]
+    theta0 = np.radians(state.theta_deg)
+    refs = {"body_cg": (d.x_cg_in, d.z_cg_in), "body_ac": (d.x_ac_in, d.z_ac_in)}
+    fm = evaluate(state, d, rho)
+    derivs = {("jsbsim", axes): dv for axes, dv in linearize_at(fdm, state, d, refs).items()}
+    derivs.update({("closed_form", axes): derivatives_from_model(fm, d, x, z) for axes, (x, z) in refs.items()})
+    rts = {source: roots(derivs[(source, "body_cg")], state.u_fps, state.w_fps, theta0)
+           for source in ("jsbsim", "closed_form")}
+    eig = None
+    if fglin:
+        from .fglinearization import jsbsim_longitudinal_A
+        A, _ = jsbsim_longitudinal_A(fdm, state, downwash_lag=True)
+        eig = np.sort_complex(np.linalg.eigvals(A))
+        apply_state(fdm, state)
+    return SamplePoint(point_id=point_id, target_kts=target_kts, state=state, derivs=derivs, roots=rts, fglin=eig)
+
+
+def script_end_s(root: Path | str | None = None) -> float:
+    """End time [s] of ``scripts/accel_transition.xml``'s run: the longest transition it
+    flies (it stops earlier, when the nozzles reach 0 deg)."""
+    import xml.etree.ElementTree as ET
+    root = jsbsim_root() if root is None else Path(root)
+    return float(ET.parse(root / "scripts" / "accel_transition.xml").getroot().find("run").get("end"))
+
+
+def hover_nozzle_deg(theta_deg: float) -> float:
+    """Nozzle angle [deg] that points the thrust straight down at attitude ``theta_deg``
+    [deg]: 90 - theta - theta_0T (the engine offset, declared in engine/Pegasus.xml)."""
+    from ..model import declared
+    return 90.0 - theta_deg - declared("propulsion/pegasus/engine-offset-deg")
+
+
+def minimum_rate_dps(theta_deg: float = 6.0, nozzle0_deg: float | None = None) -> float:
+    """The slowest nozzle rate [deg/s] the script completes within its end time."""
+    start = hover_nozzle_deg(theta_deg) if nozzle0_deg is None else nozzle0_deg
+    return start / script_end_s()
+
+
+def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct: float = 95.0,
+                     theta_deg: float = 6.0, nozzle0_deg: float | None = None, every_kts: float = 10.0,
+                     fglin_above_kts: float = 30.0, progress: Progress | None = None,
+                     root: Path | str | None = None) -> Transition:
+    """Fly the accelerating transition in JSBSim (``scripts/accel_transition.xml``).
+
+    Parameters
+    ----------
+    out_dir : path, optional
+        Where JSBSim's own CSV output of the script goes (default: not written).
+    rate_dps : float
+        Nozzle retraction rate [deg/s], at least :func:`minimum_rate_dps`.
+    rpm_pct : float
+        Engine speed [% of maximum].
+    theta_deg : float
+        Held attitude [deg].
+    nozzle0_deg : float, optional
+        Starting nozzle angle [deg]; default the hover angle (thrust vertical).
+    every_kts : float
+        Linearize at every multiple of this speed [kt] (and at the Table I speeds)
+        that the transition reaches.
+    fglin_above_kts : float
+        Take JSBSim's FGLinearization as a cross-check above this speed [kt].
+    progress : Progress, optional
+        Where to report progress.
+    root : path, optional
+        JSBSim root; default the model shipped in the package.
+
+    Returns
+    -------
+    Transition
+
+    Raises
+    ------
+    ModelError
+        For a rate that is not positive or too slow to finish within the script's
+        end time, or a start angle outside the nozzle travel.
+    """
+    import jsbsim
+
+    root = jsbsim_root() if root is None else Path(root)
+    if not rate_dps > 0:
+        raise ModelError(f"nozzle rate must be positive, got {rate_dps:g} deg/s")
+    lo, hi = nozzle_range_deg()
+    if nozzle0_deg is not None and not lo <= nozzle0_deg <= hi:
+        raise ModelError(f"start nozzle angle {nozzle0_deg:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
+    start = hover_nozzle_deg(theta_deg) if nozzle0_deg is None else nozzle0_deg
+    slowest = minimum_rate_dps(theta_deg, nozzle0_deg)
+    if rate_dps < slowest:
+        raise ModelError(f"nozzle rate {rate_dps:g} deg/s is too slow: from {start:g} deg the script "
+                         f"(end time {script_end_s(root):g} s) needs at least {slowest:.3g} deg/s")
+    os.environ.setdefault("JSBSIM_DEBUG", "0")
+    fdm = jsbsim.FGFDMExec(str(root))
+    fdm.set_debug_level(0)
+    # JSBSim opens the script's output file when it loads the script: point it
+    # into out_dir, or into a scratch folder, never the working tree.
+    with tempfile.TemporaryDirectory(prefix="p1127-script-") as scratch:
+        target = Path(scratch if out_dir is None else out_dir)
+        target.mkdir(parents=True, exist_ok=True)
+        fdm.set_output_path(str(target.resolve()))
+        if not fdm.load_script(str(root / "scripts" / "accel_transition.xml")):
+            raise ModelError("JSBSim could not load scripts/accel_transition.xml")
+        if out_dir is None:
+            fdm.disable_output()
+        fdm["transition/nozzle-rate-dps"] = rate_dps
+        fdm["transition/rpm-pct"] = rpm_pct
+        fdm["transition/theta-ref-deg"] = theta_deg
+        fdm["transition/nozzle-start-deg"] = -1.0 if nozzle0_deg is None else nozzle0_deg
+        # The script's start event commands the start angle only once it runs; put the
+        # nozzles there at the initial condition, where the actuator has no rate limit.
+        fdm["fcs/nozzle-cmd-deg"] = start
+        fdm.run_ic()
+        rows, states = _fly(fdm, every_kts, progress)
+        fdm = None  # closes JSBSim's output file before the scratch folder goes
+    ts = pd.DataFrame(rows)
+
+    lin = load_fdm(root)
+    d = aircraft_data(lin)
+    tr = Transition("accelerating", ts)
+    for i, (target_kts, state) in enumerate(states):
+        if progress:
+            progress(f"linearizing {i + 1}/{len(states)} at {target_kts:.0f} kt")
+        tr.points.append(_linearize_point(lin, d, state, i, target_kts,
+                                          fglin=state.V_fps / KTS_TO_FPS > fglin_above_kts))
+    return tr
+
+
+def _fly(fdm, every_kts: float, progress) -> tuple[list, list]:
+    """Run the loaded script to the end of the transition: the time series (every 0.1 s)
+    and the states at each target speed reached."""
+    targets = sorted(set(np.arange(0.0, 1000.0, every_kts)) | set(table1_speeds_kts()))
+    rows, states, n = [], [], 0
+    steps_per_sample = max(1, int(round(0.1 / fdm.get_delta_t())))
+    while True:
+        if n % steps_per_sample == 0:
+            rows.append(_snapshot(fdm))
+        V = fdm["velocities/vtrue-kts"]
+        while targets and V >= targets[0] - 1e-9:
+            states.append((targets.pop(0), _state_of(fdm)))
+        if fdm["fcs/nozzle-pos-deg"] <= 0.0 and fdm["simulation/sim-time-sec"] > 0:
+            if n % steps_per_sample:
+                rows.append(_snapshot(fdm))
+            return rows, states
+        if not fdm.run():
+            raise ModelError("the accelerating-transition script ended before the nozzles reached 0 deg")
+        n += 1
+        if progress and n % 120 == 0:
+            progress(f"flying, t = {fdm['simulation/sim-time-sec']:.0f} s, V = {V:.0f} kt")
+
+
+DV_RANGE_FPS = (1.0, 50.0)
+"""Speed steps [ft/s] :func:`fly_steady` accepts: at least 1 ft/s (at most
+V_max / 1 = 600 trims), at most 50 ft/s (about ten points over the transition)."""
+
+
+def fly_steady(dV_fps: float = 10.0, alpha_deg: float = 6.0, h_ft: float = 500.0, fglin_above_kts: float = 30.0,
+               progress: Progress | None = None, root: Path | str | None = None,
+               V_max_fps: float = 600.0) -> Transition:
+    """The nonaccelerating transition trimmed in JSBSim (thesis App. C).
+
+    Level flight at ``alpha_deg``, V = 0, dV, 2 dV ... ft/s, trimmed for RPM, nozzle
+    angle and stick, until the nozzles reach 0 deg (the first speed whose trim needs
+    them below 0), each point linearized.
+
+    Parameters
+    ----------
+    dV_fps : float
+        Speed step [ft/s], within :data:`DV_RANGE_FPS` (thesis 10).
+    alpha_deg : float
+        Angle of attack and attitude [deg] (thesis 6).
+    h_ft : float
+        Altitude [ft].
+    fglin_above_kts : float
+        Take JSBSim's FGLinearization as a cross-check above this speed [kt].
+    progress : Progress, optional
+    root : path, optional
+        JSBSim root; default the model shipped in the package.
+    V_max_fps : float
+        Give up above this speed [ft/s] if the nozzles have not reached 0 deg.
+
+    Returns
+    -------
+    Transition
+
+    Raises
+    ------
+    ModelError
+        For a step outside :data:`DV_RANGE_FPS`; TrimError if a trim fails.
+    """
+    lo, hi = DV_RANGE_FPS
+    if not lo <= dV_fps <= hi:
+        raise ModelError(f"speed step must be within {lo:g} to {hi:g} ft/s, got {dV_fps:g} ft/s")
+    fdm = load_fdm(root)
+    d = aircraft_data(fdm)
+    tr = Transition("nonaccelerating", pd.DataFrame())
+    guess = dict(rpm_pct=90.0, nozzle_deg=hover_nozzle_deg(alpha_deg), stick_in=neutral_stick_in())
+    rows, nozzles, speeds = [], [], []
+
+    def add(t):
+        s = t.state
+        apply_state(fdm, s)
+        row = _snapshot(fdm)
+        row["t_s"] = np.nan
+        row["trim_residual_max"] = float(np.max(np.abs(t.residuals)))
+        rows.append(row)
+        tr.points.append(_linearize_point(fdm, d, s, len(tr.points), s.V_fps / KTS_TO_FPS,
+                                          fglin=s.V_fps / KTS_TO_FPS > fglin_above_kts))
+
+    def trim_at(V, guess):
+        try:
+            t = trim(fdm, state_at(V, 0.0, alpha_deg, h_ft=h_ft, flaps=1.0, downwash_schedule=1, **guess))
+        except TrimError:
+            return None
+        return t if t.controls["nozzle_deg"] > 1e-6 else None
+
+    for V in np.arange(0.0, V_max_fps + dV_fps / 2, dV_fps):
+        # Wing-borne once the nozzle angle the trend asks for is below 0 deg: past
+        # that speed no trim at this alpha exists (the lift alone exceeds the weight).
+        if len(nozzles) >= 2 and 2 * nozzles[-1] - nozzles[-2] <= 0.0:
+            break
+        if progress:
+            progress(f"trimming at {V:.0f} ft/s")
+        state = state_at(V, 0.0, alpha_deg, h_ft=h_ft, flaps=1.0, downwash_schedule=1, **guess)
+        try:
+            t = trim(fdm, state)
+        except TrimError as e:
+            if "nozzle_deg at min" in str(e):
+                break  # the nozzles would have to go below 0 deg: wing-borne
+            raise
+        if t.controls["nozzle_deg"] <= 1e-6:
+            break
+        guess = t.controls
+        nozzles.append(t.controls["nozzle_deg"])
+        speeds.append(V)
+        add(t)
+    else:
+        raise ModelError(f"the nozzles did not reach 0 deg by {V_max_fps:g} ft/s")
+    # The end of the transition: the speed at which the trimmed nozzle angle reaches
+    # 0 deg, by secant steps on the speed (a trim past it does not exist).
+    if len(nozzles) >= 2:
+        (V0, n0), (V1, n1) = (speeds[-2], nozzles[-2]), (speeds[-1], nozzles[-1])
+        last = None
+        for _ in range(20):
+            if n1 < 0.05:
+                break
+            Vt = V1 + 0.999 * n1 * (V1 - V0) / (n0 - n1)
+            t = trim_at(Vt, guess)
+            while t is None and Vt - V1 > 1e-3:
+                Vt = 0.5 * (V1 + Vt)
+                t = trim_at(Vt, guess)
+            if t is None:
+                break
+            guess = t.controls
+            (V0, n0), (V1, n1) = (V1, n1), (Vt, t.controls["nozzle_deg"])
+            last = t
+        if last is not None:
+            add(last)
+    tr.timeseries = pd.DataFrame(rows)
+    return tr

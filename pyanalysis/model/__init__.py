@@ -1,0 +1,17 @@
+"""The P.1127 JSBSim model: where it lives, loading it, a flight state, its data.
+
+Every number of the aircraft lives in the JSBSim XML (``aircraft/P1127/``,
+``engine/``, ``systems/``), shipped in this package
+(:func:`jsbsim_root`). This subpackage is how the rest of ``pyanalysis`` gets
+at them: scalar data through the loaded FDM's properties, tables by parsing
+the XML on first use.
+"""
+
+from .data import AircraftData, aircraft_data, neutral_stick_in
+from .files import (AIRCRAFT, clip_range, declared, jsbsim_root, nozzle_range_deg, rpm_range_pct, stick_range_in,
+                    xml_files, xml_table)
+from .state import FlightState, apply_state, load_fdm
+
+__all__ = ["AIRCRAFT", "AircraftData", "FlightState", "aircraft_data", "apply_state", "clip_range", "declared",
+           "jsbsim_root", "load_fdm", "neutral_stick_in", "nozzle_range_deg", "rpm_range_pct", "stick_range_in",
+           "xml_files", "xml_table"]

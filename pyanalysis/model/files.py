@@ -1,0 +1,177 @@
+"""Where the JSBSim model lives, and its XML read without loading JSBSim.
+
+The model ships inside the package (``pyanalysis/model/jsbsim_root``, package
+data found with :mod:`importlib.resources`), laid out as a JSBSim root:
+``aircraft/P1127/``, ``engine/``, ``systems/``, ``scripts/``. In a checkout
+those folders are the repository's own top-level ones (the package folder
+links to them), so the XML is typed once and an installed copy carries it.
+
+Nothing here parses XML at import time: each reader parses on first use and
+caches.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import ModelError
+
+__all__ = ["AIRCRAFT", "jsbsim_root", "xml_files", "xml_table", "declared", "clip_range",
+           "nozzle_range_deg", "rpm_range_pct", "stick_range_in"]
+
+AIRCRAFT = "P1127"
+
+
+@lru_cache(maxsize=None)
+def jsbsim_root() -> Path:
+    """The JSBSim root directory of the model (holds ``aircraft/``, ``engine/``,
+    ``systems/``, ``scripts/``); pass it to ``jsbsim --root``.
+
+    Raises
+    ------
+    ModelError
+        If the installed package lacks the model files.
+    """
+    root = Path(str(resources.files("pyanalysis.model") / "jsbsim_root")).resolve()
+    if not (root / "aircraft" / AIRCRAFT / f"{AIRCRAFT}.xml").is_file():
+        raise ModelError(f"the P.1127 model files are missing from {root}: reinstall the package")
+    return root
+
+
+def _root(root) -> Path:
+    return jsbsim_root() if root is None else Path(root).resolve()
+
+
+def xml_files(root: Path | str | None = None) -> list[Path]:
+    """The model's XML files that hold its data.
+
+    Parameters
+    ----------
+    root : path, optional
+        A JSBSim root; default :func:`jsbsim_root`.
+
+    Returns
+    -------
+    list of Path
+        The aircraft, its systems and the Pegasus system (``engine/``); not the
+        zero-power placeholder engine and thruster.
+    """
+    root = _root(root)
+    return sorted([root / "aircraft" / AIRCRAFT / f"{AIRCRAFT}.xml",
+                   *(root / "systems").glob("*.xml"),
+                   *(p for p in (root / "engine").glob("*.xml") if not p.name.startswith("placeholder"))])
+
+
+@lru_cache(maxsize=None)
+def _parsed(root: Path) -> tuple:
+    return tuple((path, ET.parse(path).getroot()) for path in xml_files(root))
+
+
+@lru_cache(maxsize=None)
+def _tables(root: Path) -> dict:
+    tables = {}
+    for _, tree in _parsed(root):
+        for el in tree.iter():
+            if el.tag not in ("function", "fcs_function"):
+                continue
+            name = el.get("name")
+            table = el.find(".//table")
+            if name is None or table is None:
+                continue
+            rows = np.array(table.findtext("tableData").split(), dtype=float).reshape(-1, 2)
+            var = table.findtext("independentVar").strip()
+            tables[name] = (var, rows[:, 0].copy(), rows[:, 1].copy())
+    return tables
+
+
+def xml_table(name: str, root: Path | str | None = None) -> tuple[str, np.ndarray, np.ndarray]:
+    """A one-dimensional table of the model, by the name of its function.
+
+    Parameters
+    ----------
+    name : str
+        The ``<function name=...>`` or ``<fcs_function name=...>`` holding the table.
+    root : path, optional
+        A JSBSim root; default :func:`jsbsim_root`.
+
+    Returns
+    -------
+    independent_var : str
+        The property the table reads.
+    x, y : ndarray
+        Breakpoints and values. JSBSim interpolates linearly between them and
+        holds the end values outside (``numpy.interp`` does the same).
+
+    Raises
+    ------
+    ModelError
+        If the model has no such table.
+    """
+    tables = _tables(_root(root))
+    if name not in tables:
+        raise ModelError(f"no table named {name!r} in the model's XML")
+    return tables[name]
+
+
+def declared(name: str, root: Path | str | None = None) -> float:
+    """The value of a property the model declares (``<property value="...">name``).
+
+    Read from the XML without loading JSBSim (for checking arguments before a run).
+
+    Parameters
+    ----------
+    name : str
+        Property name, e.g. ``aero/a-t-per-rad``.
+    root : path, optional
+        A JSBSim root; default :func:`jsbsim_root`.
+
+    Raises
+    ------
+    ModelError
+        If the model declares no such property.
+    """
+    for _, tree in _parsed(_root(root)):
+        for el in tree.iter("property"):
+            if (el.text or "").strip() == name and el.get("value") is not None:
+                return float(el.get("value"))
+    raise ModelError(f"the model declares no property {name!r}")
+
+
+@lru_cache(maxsize=None)
+def clip_range(component: str, root: Path | str | None = None) -> tuple[float, float]:
+    """The ``<clipto>`` limits of a flight-control component of systems/P1127-fcs.xml.
+
+    Parameters
+    ----------
+    component : str
+        The component's name, e.g. ``fcs/nozzle-actuator``.
+    root : path, optional
+        A JSBSim root; default :func:`jsbsim_root`.
+    """
+    for path, tree in _parsed(_root(root)):
+        for el in tree.iter():
+            if el.get("name") == component and el.find("clipto") is not None:
+                return float(el.findtext("clipto/min")), float(el.findtext("clipto/max"))
+    raise ModelError(f"no component {component!r} with clipto limits in the model's XML")
+
+
+def nozzle_range_deg() -> tuple[float, float]:
+    """Nozzle actuator travel [deg] (systems/P1127-fcs.xml: 0 to 98.5)."""
+    return clip_range("fcs/nozzle-actuator")
+
+
+def rpm_range_pct() -> tuple[float, float]:
+    """Engine speed range [% of maximum] (systems/P1127-fcs.xml: 50 to 100)."""
+    return clip_range("propulsion/pegasus/rpm-pct")
+
+
+def stick_range_in() -> tuple[float, float]:
+    """Stick travel [in]: the ends of Fig. 10's gearing table, where the tailplane
+    reaches its +12/-10 deg (systems/P1127-fcs.xml; beyond them JSBSim holds the ends)."""
+    _, x, _ = xml_table("fcs/tail-incidence-rad")
+    return float(x[0]), float(x[-1])

@@ -1,0 +1,167 @@
+"""A flight state of the P.1127, and putting the JSBSim FDM at it.
+
+Conventions: body axes x forward, z down; angles in names say their unit
+(``_deg``, ``_rad``); speeds in ft/s unless named ``_kts``.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import ModelError
+from ..units import KTS_TO_FPS
+from .files import AIRCRAFT, jsbsim_root, nozzle_range_deg
+
+__all__ = ["FlightState", "load_fdm", "apply_state"]
+
+
+@dataclass
+class FlightState:
+    """A longitudinal flight state and the pilot's controls.
+
+    Parameters
+    ----------
+    u_fps, w_fps : float
+        Body-axis airspeed components [ft/s] (no wind: ground speed too).
+    theta_deg : float
+        Pitch attitude theta_0 [deg].
+    q_rad_sec : float
+        Pitch rate [rad/s].
+    h_ft : float
+        Altitude above sea level [ft].
+    nozzle_deg : float
+        Nozzle angle delta_j [deg], 0 (aft) to the actuator's limit (NOZZLE_RANGE_DEG).
+    stick_in : float
+        Pilot's stick [in], positive forward.
+    rpm_pct : float
+        Engine speed [% of maximum].
+    flaps : float
+        0 flaps up, 1 flaps down 50 deg.
+    downwash_schedule : int
+        0 accelerating transition (Appendix B), 1 nonaccelerating (Appendix C).
+    attitude_hold : bool
+        Engage the attitude hold (systems/P1127-attitude-hold.xml).
+    theta_ref_deg : float or None
+        Attitude the hold holds [deg]; None keeps the model's default.
+    extra : dict
+        Further properties to set, name -> value.
+    """
+
+    u_fps: float = 0.0
+    w_fps: float = 0.0
+    theta_deg: float = 6.0
+    q_rad_sec: float = 0.0
+    h_ft: float = 500.0
+    nozzle_deg: float = 84.0
+    stick_in: float = 0.0
+    rpm_pct: float = 95.0
+    flaps: float = 1.0
+    downwash_schedule: int = 0
+    attitude_hold: bool = False
+    theta_ref_deg: float | None = None
+    extra: dict = field(default_factory=dict)
+
+    @classmethod
+    def from_airspeed(cls, V_kts: float, alpha_deg: float, **kw) -> "FlightState":
+        """State at true airspeed ``V_kts`` [kt] and angle of attack ``alpha_deg`` [deg]."""
+        V = V_kts * KTS_TO_FPS
+        a = np.radians(alpha_deg)
+        return cls(u_fps=V * np.cos(a), w_fps=V * np.sin(a), **kw)
+
+    @property
+    def V_fps(self) -> float:
+        """True airspeed [ft/s]."""
+        return float(np.hypot(self.u_fps, self.w_fps))
+
+    @property
+    def alpha_rad(self) -> float:
+        """Angle of attack [rad] (0 at zero airspeed, as JSBSim takes it)."""
+        return float(np.arctan2(self.w_fps, self.u_fps)) if self.V_fps > 0 else 0.0
+
+
+def load_fdm(root: Path | str | None = None, dt: float = 1.0 / 120.0):
+    """Load the P.1127 into a new, silent JSBSim executive.
+
+    Parameters
+    ----------
+    root : path, optional
+        JSBSim root directory holding ``aircraft/``, ``engine/``, ``systems/``;
+        default the model shipped in the package (:func:`jsbsim_root`).
+    dt : float
+        Integration time step [s].
+
+    Returns
+    -------
+    jsbsim.FGFDMExec
+    """
+    os.environ.setdefault("JSBSIM_DEBUG", "0")
+    import jsbsim
+
+    root = jsbsim_root() if root is None else Path(root)
+    fdm = jsbsim.FGFDMExec(str(root))
+    fdm.set_debug_level(0)
+    fdm.set_aircraft_path("aircraft")
+    fdm.set_engine_path("engine")
+    fdm.set_systems_path("systems")
+    if not fdm.load_model(AIRCRAFT):
+        raise ModelError(f"JSBSim could not load {AIRCRAFT} from {root}")
+    fdm.set_dt(dt)
+    # Mass properties (CG, inertia) exist only once the model has run.
+    apply_state(fdm, FlightState())
+    return fdm
+
+
+def apply_state(fdm, state: FlightState) -> None:
+    """Put the FDM at ``state`` and evaluate it once (JSBSim ``run_ic``).
+
+    The FDM is first reset, so that integrators, declared properties and the
+    nozzle actuator start afresh; the nozzle actuator applies no rate limit at
+    sim time 0, so the nozzles stand where they are commanded. After this
+    call ``forces/fbx-total-lbs``, ``moments/m-total-lbsft``,
+    ``accelerations/udot-ft_sec2`` and the rest describe ``state``.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        A loaded P.1127 (:func:`load_fdm`).
+    state : FlightState
+        The state and controls to put it at.
+
+    Raises
+    ------
+    ModelError
+        If the nozzle angle is outside the actuator's travel.
+    """
+    lo, hi = nozzle_range_deg()
+    if not lo <= state.nozzle_deg <= hi:
+        raise ModelError(f"nozzle angle {state.nozzle_deg:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
+    fdm.reset_to_initial_conditions(0)
+    # Equator and prime meridian, as in aircraft/P1127/hover500.xml: gravity
+    # varies with latitude by about 0.5 %, enough to matter in a hover.
+    fdm["ic/lat-geod-deg"] = 0.0
+    fdm["ic/long-gc-deg"] = 0.0
+    fdm["ic/h-sl-ft"] = state.h_ft
+    fdm["ic/u-fps"] = state.u_fps
+    fdm["ic/v-fps"] = 0.0
+    fdm["ic/w-fps"] = state.w_fps
+    fdm["ic/theta-deg"] = state.theta_deg
+    fdm["ic/phi-deg"] = 0.0
+    fdm["ic/psi-true-deg"] = 0.0
+    fdm["ic/p-rad_sec"] = 0.0
+    fdm["ic/q-rad_sec"] = state.q_rad_sec
+    fdm["ic/r-rad_sec"] = 0.0
+    fdm["fcs/nozzle-cmd-deg"] = state.nozzle_deg
+    fdm["fcs/stick-cmd-in"] = state.stick_in
+    fdm["fcs/rpm-cmd-pct"] = state.rpm_pct
+    fdm["fcs/flap-cmd-norm"] = state.flaps
+    fdm["aero/downwash-schedule"] = state.downwash_schedule
+    fdm["ap/attitude-hold-engage"] = 1.0 if state.attitude_hold else 0.0
+    if state.theta_ref_deg is not None:
+        fdm["ap/theta-ref-deg"] = state.theta_ref_deg
+    for name, value in state.extra.items():
+        fdm[name] = value
+    fdm.run_ic()

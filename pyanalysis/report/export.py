@@ -1,0 +1,253 @@
+"""Tables of derivatives and roots along a transition, in the project's CSV contract.
+
+``derivatives.csv``: one row per (point, source, axes); ``roots.csv``: one row
+per root. Both carry a ``point`` id that joins the rows of every source at one
+linearization point (their speeds differ in the last digits). Units are in
+:data:`UNITS` and :data:`ROOT_UNITS` and written as ``#`` comment lines above
+the header (``pandas.read_csv(path, comment="#")`` reads them).
+
+The same builders serve both pipelines: the thesis's transition programs
+(:mod:`pyanalysis.thesis.transitions`) and the FDM's
+(:mod:`pyanalysis.fdm.transitions`); a point of either has ``point_id``,
+``V_kts``, ``alpha_deg``, ``theta_deg``, ``nozzle_deg``, ``derivs`` ((source,
+axes) -> Derivatives) and ``root_sets()``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..derivatives import DERIVATIVES, UNITS as DERIVATIVE_UNITS, Derivatives
+from ..stability import modes
+from ..thesis.table1 import load_table1
+
+__all__ = ["UNITS", "ROOT_UNITS", "derivative_table", "root_table", "mode_rows", "write_csv",
+           "hawker_siddeley_table", "table1_markdown", "check_writable", "ROUND_OFF"]
+
+UNITS = {
+    "point": "id of the linearization point along the transition (joins sources); "
+             "hawker_siddeley rows: the point taken at that Table I speed, empty if the transition did not reach it",
+    "V_kts": "kt", "alpha_deg": "deg", "theta_deg": "deg (empty for hawker_siddeley: Table I gives none)",
+    "nozzle_deg": "deg (empty for hawker_siddeley: Table I gives none)",
+    "source": "jsbsim | closed_form | hawker_siddeley",
+    "axes": "body_cg (body axes, moments about the CG) | body_ac (body axes about the wing-body a.c.) | "
+            "wind_ac (wind axes about the a.c.)",
+    **{k: DERIVATIVE_UNITS[k] for k in DERIVATIVES},
+}
+"""Column units of derivatives.csv (thesis Sec. IV dimensional derivatives)."""
+
+HS_NOTE = ("hawker_siddeley rows: Table I gives no Zwdot, Zq, Mwdot (empty), and M_q only in wind axes "
+           "(body M_q = M'_q, thesis Sec. IV)")
+
+ROOT_UNITS = {
+    "point": "id of the linearization point (as in derivatives.csv)",
+    "V_kts": "kt", "source": "jsbsim | closed_form | fglinearization (JSBSim's own linearizer, a cross-check)",
+    "re": "1/s", "im": "rad/s",
+    "t_double_s": "s, time to double amplitude (unstable roots)",
+    "t_half_s": "s, time to half amplitude (stable roots)", "period_s": "s (oscillatory roots)",
+    "mode": "short period | phugoid | plain description",
+}
+"""Column units of roots.csv."""
+
+ROUND_OFF = 1e-12
+"""Values smaller than this fraction of their column's largest magnitude are
+written as 0: the round-off of central differences and of sums that cancel."""
+
+
+def derivative_table(points, sources=None) -> pd.DataFrame:
+    """derivatives.csv rows: one per (point, source, axes), wind axes added from body_ac.
+
+    Parameters
+    ----------
+    points : sequence
+        Points of a transition (thesis or FDM; see the module docstring).
+    sources : sequence of str, optional
+        Keep only these sources.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns :data:`UNITS`.
+    """
+    rows = []
+    for p in points:
+        base = {"point": p.point_id, "V_kts": p.V_kts, "alpha_deg": p.alpha_deg, "theta_deg": p.theta_deg,
+                "nozzle_deg": p.nozzle_deg}
+        for (source, axes), dv in p.derivs.items():
+            if sources is not None and source not in sources:
+                continue
+            rows.append({**base, "source": source, "axes": axes, **dv.as_dict()})
+            if axes == "body_ac":
+                rows.append({**base, "source": source, "axes": "wind_ac",
+                             **dv.to_wind(np.radians(p.alpha_deg)).as_dict()})
+    return pd.DataFrame(rows, columns=list(UNITS))
+
+
+def mode_rows(point_id: int, V_kts: float, source: str, mode_list) -> list[dict]:
+    """roots.csv rows of one point's modes: a complex pair is one mode, both roots listed.
+
+    Parameters
+    ----------
+    point_id : int
+    V_kts : float
+        Airspeed [kt].
+    source : str
+    mode_list : list of pyanalysis.stability.Mode
+    """
+    return [{"point": point_id, "V_kts": V_kts, "source": source, "re": m.re, "im": im,
+             "t_double_s": m.t_double_s, "t_half_s": m.t_half_s, "period_s": m.period_s, "mode": m.label}
+            for m in mode_list for im in ((m.im, -m.im) if m.im else (0.0,))]
+
+
+def root_table(points) -> pd.DataFrame:
+    """roots.csv rows: one per root about the CG, every source of every point.
+
+    Parameters
+    ----------
+    points : sequence
+        Points of a transition (thesis or FDM).
+    """
+    rows = [row for p in points for source, r in p.root_sets().items()
+            for row in mode_rows(p.point_id, p.V_kts, source, modes(r))]
+    return pd.DataFrame(rows, columns=list(ROOT_UNITS))
+
+
+def _clean(df: pd.DataFrame) -> pd.DataFrame:
+    """-0 and round-off (below :data:`ROUND_OFF` of the column's largest magnitude) as 0."""
+    out = df.copy()
+    for col in out.columns:
+        if pd.api.types.is_float_dtype(out[col]):
+            v = out[col].to_numpy(dtype=float)
+            scale = np.nanmax(np.abs(v)) if np.isfinite(v).any() else 0.0
+            v = np.where(np.abs(v) <= ROUND_OFF * scale, 0.0, v) + 0.0  # + 0.0 turns -0.0 into 0.0
+            out[col] = v
+    return out
+
+
+def check_writable(path: Path | str) -> Path:
+    """Check, before any work, that ``path`` is (or can be made) a writable folder.
+
+    Parameters
+    ----------
+    path : path
+        Output folder; created if missing.
+
+    Raises
+    ------
+    OSError
+        With the path and the reason, if it is a file or cannot be created or written.
+    """
+    path = Path(path)
+    if path.exists() and not path.is_dir():
+        raise NotADirectoryError(20, "not a folder", str(path))
+    path.mkdir(parents=True, exist_ok=True)
+    probe = path / ".write-test"
+    probe.write_text("")
+    probe.unlink()
+    return path
+
+
+def write_csv(df: pd.DataFrame, path: Path | str, units: dict, title: str, notes: tuple = ()) -> Path:
+    """Write ``df`` with ``#`` lines giving the title, each column's unit and notes.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+    path : path
+    units : dict
+        Column -> unit (or description); every column of ``df`` must have one.
+    title : str
+    notes : tuple of str
+        Further ``#`` lines.
+
+    Raises
+    ------
+    ValueError
+        If a column has no unit.
+    """
+    missing = [c for c in df.columns if c not in units]
+    if missing:
+        raise ValueError(f"no unit for column(s) {missing}")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w") as f:
+        f.write(f"# {title}\n")
+        for col in df.columns:
+            f.write(f"# {col}: {units[col]}\n")
+        for note in notes:
+            f.write(f"# {note}\n")
+        _clean(df).to_csv(f, index=False, float_format="%.6g")
+    return path
+
+
+def hawker_siddeley_table(points=None) -> pd.DataFrame:
+    """Table I in the derivatives.csv contract.
+
+    Parameters
+    ----------
+    points : sequence, optional
+        The transition's points (FDM sample points with ``target_kts``); a Table I
+        row gets the id of the point taken at its speed, or none if not reached.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Source ``hawker_siddeley``, axes ``wind_ac`` (Hawker Siddeley's own) and
+        ``body_ac`` (the thesis's conversion); M_q = M'_q in both. Derivatives
+        Table I does not give are NaN.
+    """
+    t = load_table1()
+    ids = {float(p.target_kts): p.point_id for p in (points or []) if hasattr(p, "target_kts")}
+    rows = []
+    for _, r in t.iterrows():
+        base = {"point": ids.get(float(r.V_kts), pd.NA), "V_kts": r.V_kts, "alpha_deg": r.alpha_deg,
+                "theta_deg": np.nan, "nozzle_deg": np.nan, "source": "hawker_siddeley"}
+        for axes, suffix in (("wind_ac", "_w"), ("body_ac", "_b")):
+            vals = {k: float(r[k + suffix]) if k + suffix in t.columns else np.nan for k in DERIVATIVES}
+            vals["Mq"] = float(r.Mq_w)
+            rows.append({**base, "axes": axes, **vals})
+    df = pd.DataFrame(rows, columns=list(UNITS))
+    df["point"] = df["point"].astype("Int64")
+    return df
+
+
+def table1_markdown(derivs: pd.DataFrame, names=("Xu", "Zw", "Mq", "Mu", "Mw"), source: str = "jsbsim") -> str:
+    """A Markdown table of ``source`` and Hawker Siddeley, body axes at the a.c., at the
+    Table I speeds the transition reached.
+
+    Parameters
+    ----------
+    derivs : pandas.DataFrame
+        A derivatives.csv frame with ``hawker_siddeley`` rows whose ``point`` ids name
+        the points taken at the Table I speeds.
+    names : sequence of str
+        Derivatives to show.
+    source : str
+        The source compared (``jsbsim`` or ``closed_form``).
+
+    Returns
+    -------
+    str
+        The table; speeds the transition did not reach are listed below it.
+    """
+    hs = derivs[(derivs["source"] == "hawker_siddeley") & (derivs["axes"] == "body_ac")]
+    ours = derivs[(derivs["source"] == source) & (derivs["axes"] == "body_ac")]
+    label = {"jsbsim": "JSBSim", "closed_form": "closed form"}.get(source, source)
+    head = f"| V kt | alpha deg {label} / HS | " + " | ".join(f"{k} {label} / HS" for k in names) + " |"
+    lines = [head, "|---" * (2 + len(names)) + "|"]
+    missing = []
+    for _, h in hs.iterrows():
+        match = ours[ours["point"] == h["point"]] if pd.notna(h["point"]) else ours.iloc[0:0]
+        if match.empty:
+            missing.append(f"{h.V_kts:.0f}")
+            continue
+        j = match.iloc[0]
+        cells = [f"{j[k]:.3g} / {h[k]:.3g}" for k in names]
+        lines.append(f"| {h.V_kts:.0f} | {j.alpha_deg:.1f} / {h.alpha_deg:g} | " + " | ".join(cells) + " |")
+    if missing:
+        lines.append("")
+        lines.append(f"Not reached by this transition: {', '.join(missing)} kt.")
+    return "\n".join(lines)
