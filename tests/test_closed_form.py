@@ -50,8 +50,11 @@ def _fd(state, d, ref, h=1e-3):
         if var == "u_fps" and state.V_fps == 0.0:
             # At V = 0 the thrust law, in |V|, is a cone: the thesis takes the forward
             # branch (Sec. VI: hover Z_u "caused by the thrust contribution"), so a
-            # forward difference; a central one would average the branches to zero.
-            out[var] = (f(replace(state, u_fps=h)) - f(state)) / h
+            # one-sided difference; a central one would average the branches to zero.
+            # Second order, (-3 f0 + 4 f1 - f2) / 2h: a first-order one leaves an error
+            # of h f''/2, near the bar and moving with the data (I_yy scales M but not
+            # the floor), where this one's error, of order h^2, is far below it.
+            out[var] = (-3 * f(state) + 4 * f(replace(state, u_fps=h)) - f(replace(state, u_fps=2 * h))) / (2 * h)
             continue
         diff = (f(replace(state, **{var: v + h})) - f(replace(state, **{var: v - h}))) / (2 * h)
         out[var] = diff

@@ -187,3 +187,50 @@ def test_readme_table1_is_current(accelerating):
     text = (REPO_ROOT / "README.md").read_text()
     block = text.split("<!-- table1:begin -->\n")[1].split("<!-- table1:end -->")[0].strip()
     assert block == table1_markdown(derivs), "README.md's Table I comparison is stale: run scripts/accel_transition.py"
+
+
+# JSBSim's own comparison with Table I: the FDM linearized along the flown transition at
+# each Table I speed, body axes about the wing-body a.c., against Hawker Siddeley's. The
+# tolerance is the closed form's (tests/test_table1.py: the thesis's own agreement with
+# Hawker Siddeley, about 16 % on X_u, plus the spread of the estimated inputs): 20 %.
+# The flown transition's alpha is its own, not Table I's, so this compares what a user of
+# the FDM gets; misses are strict xfails with the cause found (docs/validation.md).
+_HS_TOL = {"Xu": 0.20, "Zw": 0.20, "Mq": 0.20}
+_HS_COLUMN = {"Xu": "Xu_b", "Zw": "Zw_b", "Mq": "Mq_w"}
+_XU = "X_u about 0.7-0.8 of Hawker Siddeley's: the estimated hot-stream thrust slope C5 (docs/validation.md)"
+_MQ = "M_q 1.5-1.9 times Hawker Siddeley's: S_T a_T l_t^2 / I_yy of the estimated inertia and tail (docs/validation.md)"
+_HS_MISSES = {("Xu", 50): _XU, ("Xu", 75): _XU, ("Xu", 100): _XU, ("Xu", 200): _XU,
+              ("Mq", 50): "Table I's M'q = -0.96 at 50 kt: an OCR error (the CSV's note)",
+              **{("Mq", v): _MQ for v in (75, 100, 125, 150, 175, 200)}}
+
+
+def _hs_cases():
+    from pyanalysis.thesis.table1 import table1_speeds_kts
+    for name in _HS_TOL:
+        for v in table1_speeds_kts():
+            key = (name, int(v))
+            marks = [pytest.mark.xfail(strict=True, reason=_HS_MISSES[key])] if key in _HS_MISSES else []
+            yield pytest.param(name, v, marks=marks, id=f"V={int(v)}kt-{name}")
+
+
+@pytest.mark.parametrize("name,V", list(_hs_cases()))
+def test_jsbsim_against_hawker_siddeley(accelerating, name, V):
+    from pyanalysis.thesis.table1 import load_table1
+    t = load_table1()
+    hs = float(t.loc[t.V_kts == V, _HS_COLUMN[name]].iloc[0])
+    p = next(p for p in accelerating.points if p.target_kts == V)
+    got = getattr(p.derivs[("jsbsim", "body_ac")], name)
+    err = (got - hs) / abs(hs)
+    assert abs(err) <= _HS_TOL[name], f"{name} at {V:g} kt: JSBSim {got:.4g}, Hawker Siddeley {hs:.4g}, {err:+.1%}"
+
+
+def test_jsbsim_signs_and_trends_of_table1(accelerating):
+    """As Table I and Sec. VI: X_u, Z_w, M_q negative and growing in magnitude with speed over
+    the Table I rows; M_u positive at every row (Sec. VI: "M_u remains positive at all times")."""
+    from pyanalysis.thesis.table1 import table1_speeds_kts
+    rows = [next(p for p in accelerating.points if p.target_kts == v).derivs[("jsbsim", "body_ac")]
+            for v in table1_speeds_kts()]
+    for name in ("Xu", "Zw", "Mq"):
+        v = np.array([getattr(r, name) for r in rows])
+        assert np.all(v < 0) and np.all(np.diff(v) < 0), (name, v)
+    assert all(r.Mu > 0 for r in rows), [r.Mu for r in rows]

@@ -64,16 +64,16 @@ def test_accel_transition_outputs(tmp_path):
     assert list(d.columns) == ["point", "V_kts", "alpha_deg", "theta_deg", "nozzle_deg", "source", "axes", "Xu", "Xw", "Zu",
                                "Zw", "Zwdot", "Zq", "Mu", "Mw", "Mwdot", "Mq"]
     assert set(d["source"]) == {"jsbsim", "closed_form", "hawker_siddeley"}
-    assert set(r["source"]) == {"jsbsim", "closed_form", "fglinearization"}
     assert set(d["axes"]) == {"body_cg", "body_ac", "wind_ac"}
     r = pd.read_csv(tmp_path / "roots.csv", comment="#")
     assert list(r.columns) == ["point", "V_kts", "source", "re", "im", "t_double_s", "t_half_s", "period_s", "mode"]
+    assert set(r["source"]) == {"jsbsim", "closed_form", "fglinearization"}
     assert "end of transition" in out.stdout and "every root stable from" in out.stdout
 
 
 def test_accel_transition_script_runs_in_the_cli(tmp_path):
-    """`jsbsim --root . --script scripts/accel_transition.xml` flies the transition to the end:
-    the nozzles reach 0 deg after (84 deg)/(3.5 deg/s) = 24 s."""
+    """`jsbsim --root <checkout> --script scripts/accel_transition.xml` flies the transition to
+    the end: the nozzles reach 0 deg after (84 deg)/(3.5 deg/s) = 24 s."""
     exe = shutil.which("jsbsim") or str(Path(sys.executable).with_name("jsbsim"))
     if not Path(exe).exists():
         pytest.skip("the jsbsim command-line program is not installed")

@@ -63,15 +63,16 @@ def test_against_hawker_siddeley(ours, name, V):
     assert abs(err) <= TOL[name], f"{name} at {V} kt: computed {got:.4g}, Hawker Siddeley {hs:.4g}, error {err:+.1%}"
 
 
-def test_misses_stay_within_their_explained_size(ours):
-    """The known misses are of a size the causes found account for (docs/validation.md):
-    X_u no smaller than 0.55 of Hawker Siddeley's (C5 = 0 alone moves it by about 15 %),
-    M_q no larger than 2 times (75-200 kt; 50 kt's -0.96 is an OCR error). A larger miss
-    would be a new error, not these."""
+def test_known_misses_regression_bound(ours):
+    """Regression bound, not physics: set from the model of 2026-12-14, whose X_u is 0.66-0.85
+    of Hawker Siddeley's and M_q 1.49-1.89 times (75-200 kt; 50 kt's -0.96 is an OCR error).
+    The bounds are those extremes widened by 5 %, so that a change of the model that makes a
+    known miss larger is seen here, as a new error, before the xfails above hide it. Move them
+    when the model is mended (issue: reconstruct the lost data card), not to make them pass."""
     xu = (ours.Xu_b / TABLE.Xu_b).to_numpy()
     mq = (ours.Mq_b / TABLE.Mq_w).to_numpy()[1:]
-    assert np.all(xu > 0.55), xu
-    assert np.all(mq < 2.0), mq
+    assert np.all(xu > 0.657 * 0.95) and np.all(xu < 0.845 * 1.05), xu
+    assert np.all(mq > 1.489 * 0.95) and np.all(mq < 1.885 * 1.05), mq
 
 
 def _b(ours, name):

@@ -49,16 +49,36 @@ def test_hover_roots_like_the_thesis(acc):
     """Sec. VI, hover: "three unstable roots, two oscillatory and one real. The one negative
     real root is unimportant ... The unstable real root causes a time to double amplitude of
     6.5 sec ... the second oscillatory unstable mode ... has a time to double amplitude of
-    8 sec." The structure must be the thesis's. The times to double within 40 %: the hover
-    roots come from the thrust slopes with their nozzle arms, the intake momentum and I_yy,
-    and the estimates of these move them that much (the two estimates of the hot stream's
-    slope in docs/data-provenance.md alone give 6.9 and 8.8 s for the real root; I_yy 10-12 %)."""
-    modes = acc[0].modes
-    labels = sorted(m.label for m in modes)
+    8 sec." The structure must be the thesis's: one stable real root, one unstable real root,
+    one unstable oscillatory pair."""
+    labels = sorted(m.label for m in acc[0].modes)
     assert labels == ["stable real", "unstable oscillatory", "unstable real"], labels
-    by = {m.label: m for m in modes}
-    assert by["unstable real"].t_double_s == pytest.approx(6.5, rel=0.40)
-    assert by["unstable oscillatory"].t_double_s == pytest.approx(8.0, rel=0.40)
+
+
+@pytest.mark.xfail(strict=True, reason="Sec. VI: the hover's unstable real root doubles in 6.5 s, the oscillation "
+                   "in 8 s; here 8.8 s and 6.2 s, the order reversed. Both come from the thrust slopes with their "
+                   "nozzle arms, the intake momentum and I_yy, all estimates (issue: reconstruct the lost data card)")
+def test_hover_real_root_faster_than_the_oscillation(acc):
+    by = {m.label: m for m in acc[0].modes}
+    assert by["unstable real"].t_double_s < by["unstable oscillatory"].t_double_s
+
+
+@pytest.mark.xfail(strict=True, reason="the thesis prints 6.5 s and 8 s; its precision (half a unit of the last "
+                   "digit: 0.05 s and 0.5 s) is not reached with the estimated inputs: 8.8 s and 6.2 s here")
+def test_hover_times_to_double_to_the_thesis_precision(acc):
+    by = {m.label: m for m in acc[0].modes}
+    assert by["unstable real"].t_double_s == pytest.approx(6.5, abs=0.05)
+    assert by["unstable oscillatory"].t_double_s == pytest.approx(8.0, abs=0.5)
+
+
+def test_hover_times_to_double_regression_bound(acc):
+    """Regression bound, not physics: the model of 2026-12-14 gives 8.77 s (real) and 6.19 s
+    (oscillatory). 1 %: far above round-off (the roots are exact functions of data typed to
+    4 figures), below what a few per cent of one hover input (I_yy, a thrust slope, the intake
+    air flow) moves them. A change here is a change of the hover's data: say why."""
+    by = {m.label: m for m in acc[0].modes}
+    assert by["unstable real"].t_double_s == pytest.approx(8.77, rel=0.01)
+    assert by["unstable oscillatory"].t_double_s == pytest.approx(6.19, rel=0.01)
 
 
 def test_nonaccelerating_points_are_in_equilibrium(data, steady):

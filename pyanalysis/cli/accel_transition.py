@@ -111,24 +111,29 @@ def main(argv=None) -> int:
 
     import pandas as pd
 
-    from ..fdm.transitions import TIMESERIES_UNITS, Progress, fly_accelerating
+    from ..fdm.transitions import TIMESERIES_UNITS, CrossCheck, Progress, fly_accelerating
     from ..report.export import (HS_NOTE, ROOT_UNITS, UNITS, derivative_table, hawker_siddeley_table, root_table,
                                  table1_markdown, write_csv)
 
     t0 = time.perf_counter()
     progress = Progress(PROG, enabled=not args.quiet)
-    tr = fly_accelerating(rate_dps=args.rate, nozzle0_deg=args.nozzle0, progress=progress)
+    tr = fly_accelerating(rate_dps=args.rate, nozzle0_deg=args.nozzle0, progress=progress, fglin_above_kts=None)
+    # JSBSim's own linearizer, the cross-check, is 25 times the cost of the rest: in the
+    # background while the tables and figures are made; its roots join roots.csv.
+    cross_check = CrossCheck(tr.points, above_kts=30.0)
     derivs = pd.concat([derivative_table(tr.points), hawker_siddeley_table(tr.points)], ignore_index=True)
-    roots = root_table(tr.points)
     write_csv(tr.timeseries, out / "timeseries.csv", TIMESERIES_UNITS, "P.1127 accelerating transition in JSBSim")
     write_csv(derivs, out / "derivatives.csv", UNITS, "P.1127 accelerating transition: derivatives",
               notes=(HS_NOTE,))
-    write_csv(roots, out / "roots.csv", ROOT_UNITS, "P.1127 accelerating transition: roots about the CG")
     (out / "table1_comparison.md").write_text(table1_markdown(derivs) + "\n")
     if not args.no_figures:
         progress("drawing figures")
         from ..report.plots import transition_figures
-        transition_figures(tr.timeseries, derivs, roots, out / "figures", transition="accelerating")
+        transition_figures(tr.timeseries, derivs, root_table(tr.points), out / "figures", transition="accelerating")
+    progress("FGLinearization cross-check")
+    cross_check.attach()
+    roots = root_table(tr.points)
+    write_csv(roots, out / "roots.csv", ROOT_UNITS, "P.1127 accelerating transition: roots about the CG")
     progress.done()
     print(summary(tr, derivs, roots))
     print(f"wrote {out}/ (timeseries.csv, derivatives.csv, roots.csv, table1_comparison.md"

@@ -65,7 +65,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from scipy.optimize import root
 
 from ..errors import ModelError, TrimError
 from ..model import FlightState, apply_state
@@ -199,6 +198,8 @@ def level_trim(fdm, V_kts: float, nozzle_deg: float = 0.0, h_ft: float = 500.0, 
 
     def f(x):
         return trim_residuals(fdm, _level_state(V_kts, x, nozzle_deg, h_ft, flaps))
+
+    from scipy.optimize import root  # imported here: scipy.optimize costs 0.3 s at import
 
     best = None
     for x0 in _STARTS:

@@ -15,7 +15,8 @@ Method for the rate derivatives
   from ``aero/alphadot-ic-rad_sec`` (aircraft/P1127/P1127.xml), so wdot is
   stepped through it: alphadot = u wdot / V^2 (udot held at zero).
 * At V = 0 the thrust law, in |V|, is a cone; the u derivatives there are taken
-  forward (u > 0), the branch the thesis takes (Sec. VI, hover Z_u).
+  forward (u > 0, a second-order one-sided difference), the branch the thesis
+  takes (Sec. VI, hover Z_u).
 
 Moments are JSBSim's, about the CG; about another reference point (the
 wing-body a.c. for Table I) the force derivatives' moments are added with the
@@ -80,8 +81,9 @@ def force_jacobian(fdm, state: FlightState) -> np.ndarray:
     """
     def diff(var, h):
         v = getattr(state, var)
-        if var == "u_fps" and state.V_fps == 0.0:
-            return (body_forces(fdm, replace(state, u_fps=h)) - body_forces(fdm, state)) / h
+        if var == "u_fps" and state.V_fps == 0.0:  # one-sided, second order (-3 f0 + 4 f1 - f2) / 2h
+            f0, f1, f2 = (body_forces(fdm, replace(state, u_fps=k * h)) for k in (0, 1, 2))
+            return (-3 * f0 + 4 * f1 - f2) / (2 * h)
         plus = body_forces(fdm, replace(state, **{var: v + h}))
         minus = body_forces(fdm, replace(state, **{var: v - h}))
         return (plus - minus) / (2 * h)

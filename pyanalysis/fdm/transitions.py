@@ -39,7 +39,7 @@ from .linearize import linearize_at
 from .trim import state_at, trim
 
 __all__ = ["SamplePoint", "Transition", "fly_accelerating", "fly_steady", "Progress",
-           "TIMESERIES", "TIMESERIES_UNITS", "DV_RANGE_FPS", "minimum_rate_dps", "hover_nozzle_deg", "script_end_s"]
+           "TIMESERIES", "TIMESERIES_UNITS", "DV_RANGE_FPS", "CrossCheck", "fglinearization_eigenvalues", "minimum_rate_dps", "hover_nozzle_deg", "script_end_s"]
 
 TIMESERIES = {
     "t_s": "simulation/sim-time-sec", "V_kts": "velocities/vtrue-kts", "alpha_deg": "aero/alpha-deg",
@@ -172,6 +172,72 @@ def _state_of(fdm) -> FlightState:
                        flaps=fdm["fcs/flap-cmd-norm"], downwash_schedule=int(round(fdm["aero/downwash-schedule"])))
 
 
+def fglinearization_eigenvalues(states: list, root: Path | str | None = None) -> list:
+    """JSBSim's own linearizer at each state: the eigenvalues [1/s] of FGLinearization's
+    longitudinal block in body axes, with the downwash lag added
+    (:func:`pyanalysis.fdm.fglinearization.jsbsim_longitudinal_A`), in a fresh FDM.
+
+    Parameters
+    ----------
+    states : list of FlightState
+    root : path, optional
+        JSBSim root; default the model shipped in the package.
+    """
+    from .fglinearization import jsbsim_longitudinal_A
+    fdm = load_fdm(root)
+    out = []
+    for state in states:
+        A, _ = jsbsim_longitudinal_A(fdm, state, downwash_lag=True)
+        out.append(np.sort_complex(np.linalg.eigvals(A)))
+    return out
+
+
+class CrossCheck:
+    """FGLinearization at a transition's points above a speed, in the background.
+
+    FGLinearization costs about 50 ms a point, 25 times the project's own
+    linearization; on a machine with a second core it runs in a forked process
+    while the caller writes tables and draws figures, and :meth:`attach` collects
+    it (inline where ``fork`` is not available).
+
+    Parameters
+    ----------
+    points : list of SamplePoint
+    above_kts : float
+        Cross-check the points faster than this [kt] (FGLinearization is singular
+        at V = 0 and its alpha is meaningless near it).
+    root : path, optional
+        JSBSim root; default the model shipped in the package.
+    background : bool
+        Run in a forked process if the platform has ``fork`` and more than one core.
+    """
+
+    def __init__(self, points: list, above_kts: float = 30.0, root: Path | str | None = None,
+                 background: bool = True):
+        import multiprocessing as mp
+        self.points = [p for p in points if p.V_kts > above_kts]
+        states = [p.state for p in self.points]
+        self._pool = None
+        if background and "fork" in mp.get_all_start_methods() and (os.cpu_count() or 1) > 1 and states:
+            from concurrent.futures import ProcessPoolExecutor
+            self._pool = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("fork"))
+            self._future = self._pool.submit(fglinearization_eigenvalues, states, root)
+        else:
+            self._eig = fglinearization_eigenvalues(states, root) if states else []
+
+    def attach(self) -> list:
+        """Wait for the cross-check and put its eigenvalues on the points (``fglin``)."""
+        if self._pool is not None:
+            try:
+                self._eig = self._future.result()
+            finally:
+                self._pool.shutdown()
+                self._pool = None
+        for p, eig in zip(self.points, self._eig):
+            p.fglin = eig
+        return self.points
+
+
 def _linearize_point(fdm, d: AircraftData, state: FlightState, point_id: int, target_kts: float,
                      fglin: bool) -> SamplePoint:
     apply_state(fdm, state)
@@ -234,8 +300,9 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
     every_kts : float
         Linearize at every multiple of this speed [kt] (and at the Table I speeds)
         that the transition reaches.
-    fglin_above_kts : float
-        Take JSBSim's FGLinearization as a cross-check above this speed [kt].
+    fglin_above_kts : float or None
+        Take JSBSim's FGLinearization as a cross-check above this speed [kt]; None
+        leaves it out (see :class:`CrossCheck` to run it in the background).
     progress : Progress, optional
         Where to report progress.
     root : path, optional
@@ -295,8 +362,8 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
     for i, (target_kts, state) in enumerate(states):
         if progress:
             progress(f"linearizing {i + 1}/{len(states)} at {target_kts:.0f} kt")
-        tr.points.append(_linearize_point(lin, d, state, i, target_kts,
-                                          fglin=state.V_fps / KTS_TO_FPS > fglin_above_kts))
+        tr.points.append(_linearize_point(lin, d, state, i, target_kts, fglin=fglin_above_kts is not None
+                                          and state.V_fps / KTS_TO_FPS > fglin_above_kts))
     return tr
 
 
@@ -399,8 +466,11 @@ def fly_steady(dV_fps: float = 10.0, alpha_deg: float = 6.0, h_ft: float = 500.0
         try:
             t = trim(fdm, state)
         except TrimError as e:
-            if "nozzle_deg at min" in str(e):
-                break  # the nozzles would have to go below 0 deg: wing-borne
+            # The nozzles would have to go below 0 deg, or (with a coarse step) no trim at
+            # this alpha exists so far past the end: either way the end lies before V,
+            # and the secant steps below find it from the last two trims.
+            if "nozzle_deg at min" in str(e) or len(nozzles) >= 2:
+                break
             raise
         if t.controls["nozzle_deg"] <= 1e-6:
             break
@@ -431,4 +501,8 @@ def fly_steady(dV_fps: float = 10.0, alpha_deg: float = 6.0, h_ft: float = 500.0
         if last is not None:
             add(last)
     tr.timeseries = pd.DataFrame(rows)
+    end = tr.timeseries.nozzle_deg.iloc[-1]
+    if end > 0.05:
+        raise ModelError(f"the nonaccelerating transition stopped at {tr.timeseries.V_kts.iloc[-1]:.1f} kt with the "
+                         f"nozzles at {end:.2f} deg: no trim found closer to the end (try a smaller --dv)")
     return tr

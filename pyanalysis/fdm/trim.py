@@ -12,7 +12,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.optimize import root
 
 from ..errors import ModelError, TrimError
 from ..model import FlightState, apply_state, nozzle_range_deg, rpm_range_pct, stick_range_in
@@ -111,6 +110,8 @@ def trim(fdm, state: FlightState, free=("rpm_pct", "nozzle_deg", "stick_in"),
         return r + over * 10.0
 
     x0 = np.array([getattr(state, c) for c in free], dtype=float)
+    from scipy.optimize import root  # imported here: scipy.optimize costs 0.3 s at import
+
     sol = root(f, x0, method="hybr", options={"xtol": 1e-12})
     x = np.clip(sol.x, lo, hi)
     final = trial(x)

@@ -27,7 +27,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from scipy.optimize import brentq, root
 
 from ..derivatives import Derivatives
 from ..errors import ModelError
@@ -118,6 +117,8 @@ def moment_trim_stick(state: FlightState, d: AircraftData, rho: float) -> tuple[
     if m_lo * m_hi > 0:
         stick = lo if abs(m_lo) < abs(m_hi) else hi
         return stick, M(stick)
+    from scipy.optimize import brentq  # imported here: scipy.optimize costs 0.3 s at import
+
     stick = brentq(M, lo, hi, xtol=1e-10)
     return stick, M(stick)
 
@@ -215,6 +216,8 @@ def nonaccelerating(d: AircraftData, alpha_deg: float = 6.0, dV_fps: float = 10.
     """
     if not dV_fps > 0:
         raise ModelError(f"speed step must be positive, got {dV_fps:g} ft/s")
+    from scipy import optimize
+
     rho = isa_density(h_ft)
     a = np.radians(alpha_deg)
     W = d.mass_slug * G_FPS2
@@ -236,7 +239,7 @@ def nonaccelerating(d: AircraftData, alpha_deg: float = 6.0, dV_fps: float = 10.
 
         # The nozzles cannot go below 0 deg: solve with the angle free to go
         # negative (the force law is smooth there) and stop once it does.
-        sol = root(f, x, method="hybr", options={"xtol": 1e-12})
+        sol = optimize.root(f, x, method="hybr", options={"xtol": 1e-12})
         res = np.abs(f(sol.x))
         if not sol.success or res.max() > 1e-9:
             raise ModelError(f"nonaccelerating trim failed at V = {V:.0f} ft/s: residuals {res}")

@@ -1,10 +1,14 @@
-"""JSBSim's body forces and pitching moment against the thesis's Section IV equations.
+"""Bookkeeping: the XML's function trees and JSBSim's force and moment bookkeeping
+against the Section IV equations written out again in Python, from the same data.
 
-The equations are evaluated independently in ``tests/section_iv.py`` from the
-same aircraft data; JSBSim computes the same physics through its own force
-and moment bookkeeping (aerodynamic reference point, external forces at their
-stations, moments about the CG). The issue asks for agreement to 0.5 %; the two
-should in fact agree to round-off, so 0.5 % is a bar, not a fitted band.
+What this checks: that JSBSim, through its aerodynamic reference point, the
+external forces at their stations, its frames and moments about the CG, and the
+XML's function trees, evaluates the Section IV equations as written
+(``tests/section_iv_from_xml_data.py``). What it does not check: the data
+themselves (both sides read the same numbers through ``pyanalysis.model``; the
+values are pinned against the thesis in ``tests/test_thesis_inputs.py``) nor the
+modelling decisions both share (docs/errata.md). The issue asks for agreement to
+0.5 %; the two should agree to round-off, so 0.5 % is a bar, not a fitted band.
 """
 
 from dataclasses import replace
@@ -12,7 +16,7 @@ from dataclasses import replace
 import pytest
 
 from pyanalysis.model import FlightState, aircraft_data, apply_state
-from section_iv import forces_and_moment
+from section_iv_from_xml_data import forces_and_moment
 
 RTOL = 0.005  # the P.1127 issue's 0.5 %
 # Absolute floors for components that are nearly zero at a state, where a

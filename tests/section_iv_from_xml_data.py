@@ -1,9 +1,12 @@
-"""The thesis's Section IV force and moment equations, evaluated on their own.
+"""The thesis's Section IV force and moment equations, written out again for a bookkeeping check.
 
 Written for the tests from the thesis text, not from the JSBSim model: the
-force check compares JSBSim's body forces and pitching moment with these. The
-data (areas, stations, tables) are the model's, read through
-``pyanalysis.model``; the physics here is the thesis's.
+bookkeeping check (``test_xml_bookkeeping.py``) compares JSBSim's body forces and
+pitching moment with these. The data (areas, stations, tables) are the model's,
+read through ``pyanalysis.model``, so this checks the XML's function trees and
+JSBSim's bookkeeping, not the data (``test_thesis_inputs.py`` pins those); and its
+build-up follows ``pyanalysis.thesis.forces`` closely, so it is not an independent
+derivation of the physics either.
 
 Body axes, x forward, z down; X, Z in lbf exclude gravity; M about the CG in
 ft lbf, nose up positive. Arms are the thesis's (h = CG station aft of the

@@ -1,0 +1,200 @@
+"""Defects a new user hit (the house issue, section 4), each pinned by a test.
+
+Most run the tools in-process (``main(argv)``), which is what the scripts call;
+the exit codes of the real processes are checked in ``test_scripts.py``.
+"""
+
+import gc
+import re
+import shutil
+import subprocess
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import REPO_ROOT
+from pyanalysis.cli import accel_transition, export_derivatives, hover, steady_transition, validate_table1
+from pyanalysis.fdm.transitions import fly_accelerating, minimum_rate_dps, script_end_s
+from pyanalysis.report.export import (ROOT_UNITS, UNITS, derivative_table, hawker_siddeley_table, table1_markdown,
+                                      write_csv)
+
+
+def _exit_code(main, argv, capsys):
+    with pytest.raises(SystemExit) as e:
+        main(argv)
+    err = capsys.readouterr().err
+    return e.value.code, [line for line in err.splitlines() if line.strip()]
+
+
+def test_nozzle0_is_honoured():
+    """--nozzle0 60 starts the transition at 60 deg (it used to start at the hover's 84 deg
+    whatever was asked: the script's start event came after the initial condition)."""
+    tr = fly_accelerating(nozzle0_deg=60.0, fglin_above_kts=None)
+    assert tr.timeseries.nozzle_deg.iloc[0] == pytest.approx(60.0, abs=1e-9)
+    # and then retracts at the thesis's 3.5 deg/s
+    t1 = tr.timeseries[tr.timeseries.t_s.between(0.95, 1.05)].iloc[0]
+    assert t1.nozzle_deg == pytest.approx(60.0 - 3.5 * t1.t_s, abs=0.01)
+
+
+def test_fast_rate_lists_only_reached_speeds():
+    """--rate 100 ends the transition near 11 kt: the Table I comparison must not list
+    JSBSim values at 50-200 kt copied from the last point reached."""
+    tr = fly_accelerating(rate_dps=100.0, fglin_above_kts=None)
+    top = tr.timeseries.V_kts.max()
+    assert top < 50.0
+    derivs = pd.concat([derivative_table(tr.points), hawker_siddeley_table(tr.points)], ignore_index=True)
+    md = table1_markdown(derivs)
+    assert not re.findall(r"^\| \d+ \|", md, re.M)  # no data row
+    assert "Not reached by this transition: 50, 75, 100, 125, 150, 175, 200 kt." in md
+    assert all(p.V_kts <= top + 1e-9 for p in tr.points)
+
+
+def test_slow_rate_is_refused_first_with_its_limit(capsys):
+    """--rate below the script's limit (the start angle over its end time) is refused at once,
+    with the limit, instead of failing after the whole flight; --help states the limit."""
+    slowest = minimum_rate_dps()
+    assert slowest == pytest.approx(84.0 / script_end_s())
+    code, lines = _exit_code(accel_transition.main, ["--rate", f"{0.9 * slowest:g}", "--out", "x"], capsys)
+    assert code == 2 and len(lines) == 1 and f"{slowest:.3g}" in lines[0]
+    assert f"{slowest:.2f} deg/s" in " ".join(accel_transition.parser().format_help().split())
+
+
+def test_a_rate_just_above_the_limit_completes():
+    """The slowest accepted rate flies to the end of the transition within the script's end time."""
+    tr = fly_accelerating(rate_dps=minimum_rate_dps() * 1.02, fglin_above_kts=None, every_kts=1000.0)
+    assert tr.timeseries.nozzle_deg.iloc[-1] == 0.0 and tr.timeseries.t_s.iloc[-1] < script_end_s()
+
+
+@pytest.mark.parametrize("main,extra", [
+    (accel_transition.main, []), (steady_transition.main, []), (hover.main, []),
+], ids=["accel_transition", "steady_transition", "hover"])
+@pytest.mark.parametrize("bad", ["file", "proc"])
+def test_output_folder_is_checked_before_any_work(main, extra, bad, tmp_path, capsys):
+    """An output folder that is a file, or cannot be made (/proc), is refused with one line and
+    exit 2 before anything is flown (it used to fail after the whole flight)."""
+    if bad == "file":
+        target = tmp_path / "taken"
+        target.write_text("")
+    else:
+        target = Path("/proc/p1127-test/x")
+    code, lines = _exit_code(main, ["--out", str(target), *extra], capsys)
+    assert code == 2 and len(lines) == 1 and "--out" in lines[0], lines
+
+
+@pytest.mark.parametrize("main,argv", [
+    (export_derivatives.main, ["--transition", "accelerating", "--out", "/proc/p1127-test/d.csv"]),
+    (validate_table1.main, ["--out", "/proc/p1127-test/v.md"]),
+], ids=["export_derivatives", "validate_table1"])
+def test_output_file_folder_is_checked_first(main, argv, capsys):
+    code, lines = _exit_code(main, argv, capsys)
+    assert code == 2 and len(lines) == 1 and "--out" in lines[0], lines
+
+
+@pytest.mark.parametrize("dv", ["0.001", "0.5", "500"])
+def test_steady_speed_step_has_a_clear_limit(dv, capsys):
+    """--dv 0.001 used to run without bound (600,000 trims): the step must lie within 1-50 ft/s."""
+    code, lines = _exit_code(steady_transition.main, ["--dv", dv, "--out", "x"], capsys)
+    assert code == 2 and len(lines) == 1 and "--dv" in lines[0] and "1 to 50 ft/s" in lines[0], lines
+
+
+def test_hover_timeseries_has_units(tmp_path, capsys):
+    """out/hover/timeseries.csv names every column's unit, as the other CSV files do."""
+    assert hover.main(["--out", str(tmp_path), "--duration", "0.1"]) == 0
+    head = [line for line in (tmp_path / "timeseries.csv").read_text().splitlines() if line.startswith("#")]
+    df = pd.read_csv(tmp_path / "timeseries.csv", comment="#")
+    for col in df.columns:
+        assert any(line.startswith(f"# {col}: ") for line in head), col
+    assert df.h_ft.iloc[-1] == pytest.approx(500.0, abs=1.0)
+
+
+def test_root_and_derivative_headers_name_every_source():
+    """roots.csv's header names fglinearization; derivatives.csv says why Hawker Siddeley
+    rows have empty cells."""
+    assert "fglinearization" in ROOT_UNITS["source"]
+    from pyanalysis.report.export import HS_NOTE
+    assert "Zwdot" in HS_NOTE and "empty" in HS_NOTE
+    assert "Table I gives none" in UNITS["theta_deg"]
+
+
+def test_no_negative_zero_nor_round_off_is_written(tmp_path):
+    """-0 and 1e-20 (round-off of sums that cancel) are written as 0."""
+    df = pd.DataFrame({"a": [-0.0, 1e-20, 0.5, -2.0], "b": [1.0, -0.0, np.nan, 3.0]})
+    path = write_csv(df, tmp_path / "x.csv", {"a": "-", "b": "-"}, "t")
+    body = path.read_text().split("\n", 3)[3]
+    assert "-0" not in body and "e-20" not in body
+    back = pd.read_csv(path, comment="#")
+    assert back.a.tolist()[:2] == [0.0, 0.0] and back.a.iloc[2] == 0.5
+
+
+def test_sources_join_on_a_point_id():
+    """Every source's rows at one linearization point share its id (their speeds differ in the
+    last digits: 50.0159 kt vs Table I's 50), and Hawker Siddeley's rows carry the id of the
+    point taken at their speed."""
+    tr = fly_accelerating(fglin_above_kts=None)
+    d = pd.concat([derivative_table(tr.points), hawker_siddeley_table(tr.points)], ignore_index=True)
+    per_point = d[d.source != "hawker_siddeley"].groupby("point").source.nunique()
+    assert (per_point == 2).all()
+    hs = d[(d.source == "hawker_siddeley") & (d.axes == "body_ac")]
+    js = d[(d.source == "jsbsim") & (d.axes == "body_ac")].set_index("point")
+    for _, row in hs.iterrows():
+        assert abs(js.loc[int(row.point), "V_kts"] - row.V_kts) < 0.5, row.V_kts
+
+
+def _jsbsim_cli():
+    exe = shutil.which("jsbsim") or str(Path(sys.executable).with_name("jsbsim"))
+    if not Path(exe).exists():
+        pytest.skip("the jsbsim command-line program is not installed")
+    return exe
+
+
+def test_cli_run_writes_under_the_output_path_and_stops_at_the_end(tmp_path):
+    """`jsbsim --root <root> --script scripts/accel_transition.xml --outputpath <dir>` writes its
+    CSV there, not into the root, with the contract's column names, and stops when the nozzles
+    reach 0 deg (84 deg at 3.5 deg/s: 24 s), not 6 s later; no "BETA release" banner."""
+    import pyanalysis
+    root = pyanalysis.jsbsim_root()
+    before = set(root.iterdir())
+    out = subprocess.run([_jsbsim_cli(), f"--root={root}", "--script=scripts/accel_transition.xml",
+                          f"--outputpath={tmp_path}", "--nohighlight"],
+                         capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert set(root.iterdir()) == before
+    assert "BETA" not in out.stdout
+    log = pd.read_csv(tmp_path / "accel_transition.csv")
+    assert {"V_kts", "alpha_deg", "nozzle_deg", "theta_deg"} <= set(log.columns)
+    assert log.nozzle_deg.iloc[-1] == 0.0 and log.Time.iloc[-1] == pytest.approx(24.0, abs=0.1)
+
+
+def test_readme_python_snippet_starts_in_the_hover():
+    """The README's "Load it from Python" snippet leaves the aircraft at the hover initial
+    condition (500 ft, attitude 6 deg), not on the ground."""
+    text = (REPO_ROOT / "README.md").read_text()
+    block = re.search(r"Load it from Python:\n\n```python\n(.*?)```", text, re.S).group(1)
+    env = {}
+    exec(compile(block, "README.md", "exec"), env)
+    fdm = env["fdm"]
+    assert fdm["position/h-sl-ft"] == pytest.approx(500.0, abs=0.5)
+    assert fdm["attitude/theta-deg"] == pytest.approx(6.0, abs=1e-6)
+
+
+def test_fly_accelerating_leaves_no_resource_warning():
+    """The scratch folder for JSBSim's script output is cleaned up, not left to the garbage
+    collector (which warned: ResourceWarning, implicitly cleaning up TemporaryDirectory)."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        fly_accelerating(fglin_above_kts=None, every_kts=1000.0)
+        gc.collect()
+    assert not [w for w in caught if issubclass(w.category, ResourceWarning)], [str(w.message) for w in caught]
+
+
+def test_steady_transition_writes_what_the_readme_promises(tmp_path, capsys):
+    """The nonaccelerating transition writes the same files as the accelerating one:
+    table1_comparison.md (with a note that Table I is the accelerating transition's)."""
+    assert steady_transition.main(["--out", str(tmp_path), "--dv", "50", "--no-figures", "--quiet"]) == 0
+    for name in ("timeseries.csv", "derivatives.csv", "roots.csv", "table1_comparison.md"):
+        assert (tmp_path / name).is_file(), name
+    assert "accelerating transition" in (tmp_path / "table1_comparison.md").read_text()
