@@ -1,0 +1,327 @@
+#!/usr/bin/env python3
+"""Mutation acceptance check: does a 3 % change of a key model number fail a test?
+
+The acceptance criterion of the thesis-input review: "a 3 % change to any one of S_T, I_yy,
+Delta C_Dmin, a_T, a_WB or a station fails at least one test other than the stored-copy
+comparisons". A review found that changes of 3-20 % to such numbers went unnoticed, because
+most physics tests compare two copies of the same physics fed the same numbers.
+
+For each mutation this script copies the repository (tracked and untracked-but-not-ignored
+files, as `git ls-files` lists them) into a temporary folder, multiplies one number of the
+copy's JSBSim XML by 1.03 (failing loudly unless each pattern matches exactly once), and runs
+`python -m pytest -q -x -p no:cacheprovider` in the copy with PYTHONPATH set to the copy, so
+that the copy's own pyanalysis and XML are the ones tested. The stored-copy comparisons
+(generated pages compared with their generators, which fail on any change of the model by
+construction) are deselected: see STORED_COPY_TESTS. The unmutated copy is run first and must
+pass; otherwise nothing can be concluded and the script exits 2.
+
+Output: a table of mutation, caught (yes/no), the first failing test and the seconds taken.
+Exit status: 0 all caught, 1 some mutation not caught, 2 baseline failing or a usage/setup error.
+
+    python tools/mutation_check.py --list
+    python tools/mutation_check.py                    # baseline + every mutation
+    python tools/mutation_check.py --only I_yy        # baseline + one mutation
+    python tools/mutation_check.py --exclude-pins     # without tests/test_thesis_inputs.py
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+FACTOR = 1.03
+
+# Tests that compare a stored, generated copy with what its generator produces now. Any change
+# of the model fails them by construction, so they say nothing about whether the physics tests
+# notice a wrong number. Deselected by function name (-k), so that they stay deselected if the
+# restructure moves them to another file.
+STORED_COPY_TESTS = (
+    ("test_validation_page_is_current",
+     "tests/test_table1.py: docs/validation.md against scripts/validate_table1.py's output"),
+    ("test_readme_table1_is_current",
+     "tests/test_fdm_transitions.py: README.md's Table I block against pyanalysis' table1_markdown"),
+)
+PIN_TEST_FILE = "tests/test_thesis_inputs.py"
+
+AIRCRAFT = "aircraft/P1127/P1127.xml"
+NUM = r"([-+]?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)"
+
+
+def _force_x(force: str) -> str:
+    """The x of <force name=...>'s <location>, not looking past that force's </force>."""
+    return (rf'<force name="{re.escape(force)}"[^>]*>(?:(?!</force>).)*?'
+            rf'<location unit="IN">\s*<x>\s*{NUM}\s*</x>')
+
+
+@dataclass(frozen=True)
+class Edit:
+    file: str      # relative to the repository root
+    pattern: str   # regex with exactly one group, the number to scale; must match exactly once
+
+
+@dataclass(frozen=True)
+class Mutation:
+    name: str
+    what: str
+    edits: tuple[Edit, ...]
+
+
+def _prop(name: str) -> str:
+    return rf'<property value="{NUM}">{re.escape(name)}</property>'
+
+
+MUTATIONS = (
+    Mutation("S_T", "horizontal tail area, <metrics><htailarea>",
+             (Edit(AIRCRAFT, rf'<htailarea unit="FT2">\s*{NUM}\s*</htailarea>'),)),
+    Mutation("I_yy", "pitch inertia, <mass_balance><iyy>",
+             (Edit(AIRCRAFT, rf'<iyy unit="SLUG\*FT2">\s*{NUM}\s*</iyy>'),)),
+    Mutation("dCDmin", "Delta C_Dmin of the 50 deg flaps, aero/dcd-min-flaps50",
+             (Edit(AIRCRAFT, _prop("aero/dcd-min-flaps50")),)),
+    Mutation("a_T", "tail lift-curve slope, aero/a-t-per-rad",
+             (Edit(AIRCRAFT, _prop("aero/a-t-per-rad")),)),
+    Mutation("a_WB50", "wing-body lift-curve slope flaps 50, aero/a-wb-flaps50-per-rad",
+             (Edit(AIRCRAFT, _prop("aero/a-wb-flaps50-per-rad")),)),
+    Mutation("a_WB0", "wing-body lift-curve slope flaps up, aero/a-wb-flaps0-per-rad",
+             (Edit(AIRCRAFT, _prop("aero/a-wb-flaps0-per-rad")),)),
+    Mutation("tail_ac_x", "tail a.c. station h_T (both tail-lift forces)",
+             (Edit(AIRCRAFT, _force_x("tail-lift-x")), Edit(AIRCRAFT, _force_x("tail-lift-z")))),
+    Mutation("hot_nozzle_x", "hot-nozzle station h_T2 (both hot-nozzle forces)",
+             (Edit(AIRCRAFT, _force_x("hot-nozzle-x")), Edit(AIRCRAFT, _force_x("hot-nozzle-z")))),
+)
+
+
+class ToolError(Exception):
+    """A setup or usage problem: one line on stderr, exit 2."""
+
+
+class OneLineParser(argparse.ArgumentParser):
+    def error(self, message):  # noqa: D102 - argparse's two-line usage error, as one line
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+# --- Copying and mutating ------------------------------------------------------------------------
+
+_SKIP_PARTS = {".git", "out", "__pycache__", ".pytest_cache"}
+
+
+def _skipped(rel: Path) -> bool:
+    return any(p in _SKIP_PARTS or p.startswith(".venv") for p in rel.parts)
+
+
+def copy_repo(dst: Path) -> None:
+    """The working tree as git sees it (tracked + untracked, not ignored; symlinks kept as
+    symlinks, so relative ones point into the copy), else copytree."""
+    try:
+        out = subprocess.run(["git", "-C", str(REPO), "ls-files", "-z", "--cached", "--others",
+                              "--exclude-standard"], check=True, capture_output=True).stdout
+        files = [Path(f) for f in out.decode().split("\0") if f]
+    except (OSError, subprocess.CalledProcessError):
+        files = None
+    if files is None:
+        shutil.copytree(REPO, dst, dirs_exist_ok=True, symlinks=True,
+                        ignore=shutil.ignore_patterns(".git", ".venv*", "out", "__pycache__", ".pytest_cache"))
+        return
+    for rel in files:
+        src = REPO / rel
+        if _skipped(rel):
+            continue
+        if src.is_symlink():                     # e.g. pyanalysis/model/jsbsim_root/* -> ../../../aircraft
+            (dst / rel).parent.mkdir(parents=True, exist_ok=True)
+            os.symlink(os.readlink(src), dst / rel)
+            continue
+        if not src.is_file():                    # deleted in the work tree, or a submodule
+            continue
+        (dst / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(src, dst / rel)
+
+
+def apply_mutation(root: Path, m: Mutation, factor: float = FACTOR) -> list[str]:
+    """Scale the number each edit's pattern captures; returns 'file: old -> new' lines."""
+    done = []
+    for e in m.edits:
+        path = root / e.file
+        if not path.is_file():
+            raise ToolError(f"mutation {m.name}: {e.file} not found")
+        text = path.read_text()
+        hits = list(re.finditer(e.pattern, text, flags=re.DOTALL))
+        if len(hits) != 1:
+            raise ToolError(f"mutation {m.name}: pattern matched {len(hits)} times in {e.file}, "
+                            f"expected exactly once: {e.pattern}")
+        a, b = hits[0].span(1)
+        old = float(text[a:b])
+        new = f"{old * factor:.10g}"
+        path.write_text(text[:a] + new + text[b:])
+        done.append(f"{e.file}: {text[a:b]} -> {new}")
+    return done
+
+
+# --- Running the tests ---------------------------------------------------------------------------
+
+@dataclass
+class Result:
+    name: str
+    rc: int | None
+    first_failure: str
+    seconds: float
+    edits: list[str]
+    output: str = ""
+
+    @property
+    def caught(self) -> bool:
+        return self.rc is not None and self.rc in (1, 2)   # 1 tests failed, 2 collection error
+
+
+def _env(root: Path) -> dict[str, str]:
+    env = os.environ.copy()
+    env["PYTHONPATH"] = str(root) + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
+    # The copy has no ../shared next to it: point the tests at the real one, unless already set.
+    shared = REPO.parent / "shared"
+    if not env.get("JSBSIM_SCHEMA_DIR") and (shared / "jsbsim-schema" / "JSBSim.xsd").is_file():
+        env["JSBSIM_SCHEMA_DIR"] = str(shared / "jsbsim-schema")
+    thesis = shared / "thesis" / "GAM-AE-68-11-winters-1968.txt"
+    if not env.get("P1127_THESIS_TXT") and thesis.is_file():
+        env["P1127_THESIS_TXT"] = str(thesis)
+    env.pop("PYTEST_ADDOPTS", None)
+    return env
+
+
+def _check_imports_the_copy(root: Path) -> None:
+    r = subprocess.run([sys.executable, "-c", "import pyanalysis, sys; sys.stdout.write(pyanalysis.__file__)"],
+                       cwd=root, env=_env(root), capture_output=True, text=True)
+    if r.returncode != 0:
+        last = (r.stderr.strip().splitlines() or ["?"])[-1]
+        raise ToolError(f"the copy's pyanalysis does not import: {last}")
+    if not Path(r.stdout).resolve().is_relative_to(root.resolve()):
+        raise ToolError(f"pyanalysis is imported from {r.stdout}, not from the copy {root}: "
+                        "an installed package shadows PYTHONPATH")
+
+
+def pytest_command(exclude_pins: bool) -> list[str]:
+    k = " and ".join(f"not {name}" for name, _ in STORED_COPY_TESTS)
+    cmd = [sys.executable, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider", "-rfE", "-k", k]
+    if exclude_pins:
+        cmd += ["--ignore", PIN_TEST_FILE]
+    return cmd
+
+
+_FAIL_LINE = re.compile(r"^(?:FAILED|ERROR) (\S+)", re.MULTILINE)
+
+
+def run_case(m: Mutation | None, exclude_pins: bool, timeout: float, keep: bool) -> Result:
+    name = m.name if m else "baseline"
+    tmp = Path(tempfile.mkdtemp(prefix=f"mutation-{name}-"))
+    t0 = time.monotonic()
+    try:
+        copy_repo(tmp)
+        edits = apply_mutation(tmp, m) if m else []
+        if m is None:
+            _check_imports_the_copy(tmp)
+        try:
+            r = subprocess.run(pytest_command(exclude_pins), cwd=tmp, env=_env(tmp),
+                               capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return Result(name, None, f"timeout after {timeout:g} s", time.monotonic() - t0, edits)
+        out = r.stdout + r.stderr
+        hit = _FAIL_LINE.search(out)
+        if hit:
+            first = hit.group(1)
+        elif r.returncode == 0:
+            first = "-"
+        else:
+            tail = [ln for ln in out.strip().splitlines() if ln.strip()]
+            first = f"(pytest exit {r.returncode}: {tail[-1] if tail else 'no output'})"
+        return Result(name, r.returncode, first, time.monotonic() - t0, edits, out)
+    finally:
+        if keep:
+            print(f"  kept {tmp}", file=sys.stderr)
+        else:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def print_table(results: list[Result]) -> None:
+    rows = [("mutation", "caught", "first failing test", "seconds")]
+    def status(r: Result) -> str:
+        if r.rc is None:
+            return "timeout"
+        if r.name == "baseline":
+            return "passes" if r.rc == 0 else "FAILS"
+        return "yes" if r.caught else "no"
+    rows += [(r.name, status(r), r.first_failure, f"{r.seconds:.1f}") for r in results]
+    w = [max(len(row[i]) for row in rows) for i in range(4)]
+    for i, row in enumerate(rows):
+        print("  ".join(c.ljust(w[j]) for j, c in enumerate(row)).rstrip())
+        if i == 0:
+            print("  ".join("-" * x for x in w))
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = OneLineParser(prog="mutation_check",
+                       description="Scale one model number by 1.03 in a copy of the repository and check "
+                                   "that a test other than the stored-copy comparisons fails.")
+    ap.add_argument("--list", action="store_true", help="list the mutations and exit")
+    ap.add_argument("--only", metavar="NAME", action="append",
+                    help="run only this mutation (repeatable); the baseline always runs")
+    ap.add_argument("--exclude-pins", action="store_true",
+                    help=f"also leave out {PIN_TEST_FILE}: do the physics tests alone catch it?")
+    ap.add_argument("--timeout", type=float, default=1800.0, metavar="S",
+                    help="seconds allowed per pytest run (default 1800)")
+    ap.add_argument("--keep", action="store_true", help="keep the temporary copies")
+    args = ap.parse_args(argv)
+    if args.timeout <= 0:
+        ap.error("--timeout must be positive")
+
+    by_name = {m.name: m for m in MUTATIONS}
+    if args.list:
+        for m in MUTATIONS:
+            print(f"{m.name:13s} {m.what}")
+        print("deselected stored-copy comparisons:")
+        for name, why in STORED_COPY_TESTS:
+            print(f"  {name}: {why}")
+        return 0
+    unknown = [n for n in (args.only or []) if n not in by_name]
+    if unknown:
+        ap.error(f"unknown mutation {unknown[0]!r} (choose from {', '.join(by_name)})")
+    chosen = [by_name[n] for n in dict.fromkeys(args.only)] if args.only else list(MUTATIONS)
+
+    try:
+        print("baseline (unmutated copy) ...", file=sys.stderr, flush=True)
+        base = run_case(None, args.exclude_pins, args.timeout, args.keep)
+        if base.rc != 0:
+            print_table([base])
+            tail = [ln for ln in base.output.splitlines() if ln.strip()][-12:]
+            print("\n".join(f"  | {ln}" for ln in tail), file=sys.stderr)
+            print(f"mutation_check: error: the baseline fails ({base.first_failure}); nothing can be "
+                  "concluded until the unmutated tests pass", file=sys.stderr)
+            return 2
+        results = [base]
+        for m in chosen:
+            print(f"{m.name} x{FACTOR} ...", file=sys.stderr, flush=True)
+            r = run_case(m, args.exclude_pins, args.timeout, args.keep)
+            for e in r.edits:
+                print(f"  {e}", file=sys.stderr)
+            results.append(r)
+    except ToolError as e:
+        print(f"mutation_check: error: {e}", file=sys.stderr)
+        return 2
+    print_table(results)
+    if any(r.rc is None for r in results[1:]):
+        print("mutation_check: error: a run timed out; raise --timeout", file=sys.stderr)
+        return 2
+    missed = [r.name for r in results[1:] if not r.caught]
+    if missed:
+        print(f"not caught: {', '.join(missed)}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
