@@ -145,17 +145,43 @@ class Derivatives:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
     def to_body(self, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) -> "Derivatives":
-        """These wind-axis derivatives in body axes (same origin); see :func:`wind_to_body`."""
+        """These wind-axis derivatives in body axes (same origin); see :func:`wind_to_body`.
+
+        Parameters
+        ----------
+        alpha_rad : float or array_like, optional
+            Angle of attack [rad].
+        sin_alpha, cos_alpha : float or array_like, optional
+            Instead of ``alpha_rad``, the sine and cosine to use.
+        """
         return wind_to_body(self, alpha_rad, sin_alpha=sin_alpha, cos_alpha=cos_alpha)
 
     def to_wind(self, alpha_rad=None, *, sin_alpha=None, cos_alpha=None) -> "Derivatives":
-        """These body-axis derivatives in wind axes (same origin); see :func:`body_to_wind`."""
+        """These body-axis derivatives in wind axes (same origin); see :func:`body_to_wind`.
+
+        Parameters
+        ----------
+        alpha_rad : float or array_like, optional
+            Angle of attack [rad].
+        sin_alpha, cos_alpha : float or array_like, optional
+            Instead of ``alpha_rad``, the sine and cosine to use.
+        """
         return body_to_wind(self, alpha_rad, sin_alpha=sin_alpha, cos_alpha=cos_alpha)
 
     def shift_reference(self, dx_ft: float, dz_ft: float = 0.0, *, mass_slug: float,
                         Iyy_slug_ft2: float) -> "Derivatives":
         """These body-axis derivatives about another moment reference; see
-        :func:`shift_moment_reference`."""
+        :func:`shift_moment_reference`.
+
+        Parameters
+        ----------
+        dx_ft, dz_ft : float
+            How far the new reference lies aft of and up from the old one [ft].
+        mass_slug : float
+            Mass [slug].
+        Iyy_slug_ft2 : float
+            Pitch inertia [slug ft^2].
+        """
         return shift_moment_reference(self, dx_ft, dz_ft, mass_slug=mass_slug, Iyy_slug_ft2=Iyy_slug_ft2)
 
 

@@ -23,6 +23,12 @@ class OneLineParser(argparse.ArgumentParser):
     """argparse with a one-line error and exit code 2."""
 
     def error(self, message):
+        """Print ``prog: error: message`` on one line and exit with code 2.
+
+        Parameters
+        ----------
+        message : str
+        """
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 

@@ -134,6 +134,11 @@ def trim_residuals(fdm, state: FlightState) -> np.ndarray:
 
     The state is applied (:func:`pyanalysis.model.apply_state`) and the FDM is
     left there.
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+    state : FlightState
     """
     apply_state(fdm, state)
     return np.array([fdm[name] for name in RESIDUALS])

@@ -260,21 +260,41 @@ def _linearize_point(fdm, d: AircraftData, state: FlightState, point_id: int, ta
 
 def script_end_s(root: Path | str | None = None) -> float:
     """End time [s] of ``scripts/accel_transition.xml``'s run: the longest transition it
-    flies (it stops earlier, when the nozzles reach 0 deg)."""
+    flies (it stops earlier, when the nozzles reach 0 deg).
+
+    Parameters
+    ----------
+    root : path, optional
+        JSBSim root; default the model shipped in the package.
+    """
     import xml.etree.ElementTree as ET
     root = jsbsim_root() if root is None else Path(root)
     return float(ET.parse(root / "scripts" / "accel_transition.xml").getroot().find("run").get("end"))
 
 
 def hover_nozzle_deg(theta_deg: float) -> float:
-    """Nozzle angle [deg] that points the thrust straight down at attitude ``theta_deg``
-    [deg]: 90 - theta - theta_0T (the engine offset, declared in engine/Pegasus.xml)."""
+    """Nozzle angle [deg] that points the thrust straight down: 90 - theta - theta_0T
+    (the engine offset, declared in engine/Pegasus.xml).
+
+    Parameters
+    ----------
+    theta_deg : float
+        Pitch attitude [deg].
+    """
     from ..model import declared
     return 90.0 - theta_deg - declared("propulsion/pegasus/engine-offset-deg")
 
 
 def minimum_rate_dps(theta_deg: float = 6.0, nozzle0_deg: float | None = None) -> float:
-    """The slowest nozzle rate [deg/s] the script completes within its end time."""
+    """The slowest nozzle rate [deg/s] the script completes within its end time.
+
+    Parameters
+    ----------
+    theta_deg : float
+        Attitude [deg] (sets the hover angle).
+    nozzle0_deg : float, optional
+        Start angle [deg]; default the hover angle.
+    """
     start = hover_nozzle_deg(theta_deg) if nozzle0_deg is None else nozzle0_deg
     return start / script_end_s()
 

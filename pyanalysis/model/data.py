@@ -63,7 +63,13 @@ class AircraftData:
         return self.stations_in["tail_ac"]
 
     def prop(self, name: str) -> float:
-        """A declared model constant by property name (e.g. ``aero/a-t-per-rad``)."""
+        """A declared model constant by property name.
+
+        Parameters
+        ----------
+        name : str
+            E.g. ``aero/a-t-per-rad``; one of the constants read by :func:`aircraft_data`.
+        """
         return self.props[name]
 
     @property
@@ -75,8 +81,14 @@ class AircraftData:
         return y_mac_in * self.prop("geometry/wing-tan-le-sweep")
 
     def x_at_mac_fraction(self, fraction: float) -> float:
-        """Station [in aft of the apex] at ``fraction`` of the MAC (the thesis's CG range is
-        0.095-0.145 MAC, Sec. II)."""
+        """Station [in aft of the apex] at a fraction of the MAC.
+
+        Parameters
+        ----------
+        fraction : float
+            Fraction of the MAC from its leading edge (the thesis's CG range is
+            0.095-0.145, Sec. II).
+        """
         return self.mac_leading_edge_x_in + fraction * self.c_bar_ft * IN_PER_FT
 
     @property

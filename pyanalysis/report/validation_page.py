@@ -15,7 +15,14 @@ __all__ = ["page", "misses"]
 
 
 def misses(d, cf=None):
-    """Rows of Table I where X_u, Z_w or M_q miss :data:`TARGET`, with the relative error."""
+    """Rows of Table I where X_u, Z_w or M_q miss :data:`TARGET`, with the relative error.
+
+    Parameters
+    ----------
+    d : AircraftData
+    cf : pandas.DataFrame, optional
+        :func:`closed_form_at_table1` (computed if not given).
+    """
     t = load_table1()
     cf = closed_form_at_table1(d, t) if cf is None else cf
     out = {}

@@ -83,13 +83,25 @@ class Component:
     Z_w: float = 0.0
 
     def moment(self, x_ref_in: float, z_ref_in: float) -> float:
-        """Pitching moment [ft lbf] about the point (``x_ref_in`` aft of the apex,
-        ``z_ref_in`` up from the FDL)."""
+        """Pitching moment [ft lbf] about a point.
+
+        Parameters
+        ----------
+        x_ref_in, z_ref_in : float
+            The point [in aft of the apex, in up from the FDL].
+        """
         return self.arm_moment(self.X, self.Z, x_ref_in, z_ref_in) + self.couple
 
     def arm_moment(self, X: float, Z: float, x_ref_in: float, z_ref_in: float) -> float:
-        """Moment [ft lbf] of a force (X, Z) [lbf] acting at this component's station
-        about the point (``x_ref_in``, ``z_ref_in``) [in]."""
+        """Moment [ft lbf] of a force acting at this component's station about a point.
+
+        Parameters
+        ----------
+        X, Z : float
+            The force [lbf], body axes.
+        x_ref_in, z_ref_in : float
+            The point [in aft of the apex, in up from the FDL].
+        """
         return moment_about(X, Z, (x_ref_in - self.x_in) / IN_PER_FT, (z_ref_in - self.z_in) / IN_PER_FT)
 
 
@@ -119,10 +131,23 @@ class ForceModel:
         return sum(c.Z for c in self.components)
 
     def M(self, x_ref_in: float, z_ref_in: float) -> float:
-        """Total pitching moment [ft lbf] about (``x_ref_in``, ``z_ref_in``) [in]."""
+        """Total pitching moment [ft lbf] about a point.
+
+        Parameters
+        ----------
+        x_ref_in, z_ref_in : float
+            The point [in aft of the apex, in up from the FDL].
+        """
         return sum(c.moment(x_ref_in, z_ref_in) for c in self.components)
 
     def component(self, name: str) -> Component:
+        """The component called ``name``.
+
+        Parameters
+        ----------
+        name : str
+            E.g. ``"tail"``, ``"wing-body"``, ``"intake"``.
+        """
         return next(c for c in self.components if c.name == name)
 
 

@@ -1,0 +1,86 @@
+"""The package as a user installs it: a wheel that carries the model, the public entry
+points, no XML parsed at import, and this checkout's code under test."""
+
+import importlib.util
+import os
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import pytest
+
+import pyanalysis
+from conftest import REPO_ROOT
+
+
+def test_tests_import_this_checkouts_package():
+    """pytest puts this checkout first (pyproject's pythonpath): an editable install of another
+    clone must not be what these tests test."""
+    assert Path(pyanalysis.__file__).resolve().is_relative_to(REPO_ROOT)
+
+
+def test_public_entry_points_import_from_the_package():
+    for name in ("load_fdm", "apply_state", "aircraft_data", "FlightState", "Derivatives", "trim", "linearize",
+                 "fly_accelerating", "fly_steady", "accelerating", "nonaccelerating", "jsbsim_root",
+                 "ModelError", "TrimError", "load_table1", "closed_form_derivatives"):
+        assert getattr(pyanalysis, name) is not None, name
+    with pytest.raises(AttributeError):
+        pyanalysis.no_such_thing  # noqa: B018
+
+
+def test_no_xml_is_parsed_at_import():
+    """Importing every module of the package parses no XML (the model is read on first use)."""
+    code = ("import xml.etree.ElementTree as ET, pkgutil, importlib\n"
+            "calls = []\n"
+            "orig = ET.parse\n"
+            "ET.parse = lambda *a, **k: calls.append(a) or orig(*a, **k)\n"
+            "import pyanalysis\n"
+            "for m in pkgutil.walk_packages(pyanalysis.__path__, 'pyanalysis.'):\n"
+            "    importlib.import_module(m.name)\n"
+            "print(len(calls))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, cwd=REPO_ROOT)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "0"
+
+
+def test_python_m_pyanalysis_root_prints_the_jsbsim_root():
+    out = subprocess.run([sys.executable, "-m", "pyanalysis", "root"], capture_output=True, text=True, timeout=60,
+                         cwd=REPO_ROOT)
+    assert out.returncode == 0, out.stderr
+    root = Path(out.stdout.strip())
+    assert (root / "aircraft" / "P1127" / "P1127.xml").is_file() and (root / "scripts" / "accel_transition.xml").is_file()
+
+
+@pytest.mark.skipif(importlib.util.find_spec("setuptools") is None or importlib.util.find_spec("wheel") is None,
+                    reason="building the wheel offline needs setuptools and wheel (the test extras)")
+def test_a_wheel_carries_the_model_and_loads_outside_the_checkout(tmp_path):
+    """A non-editable install used to fail: the XML was not package data and the code found it
+    through the checkout. Build the wheel, install it into a bare folder, and load the aircraft
+    from /tmp's side of the world (no checkout on the path)."""
+    wheel_dir = tmp_path / "wheel"
+    out = subprocess.run([sys.executable, "-m", "pip", "wheel", str(REPO_ROOT), "--no-deps", "--no-build-isolation",
+                          "-q", "-w", str(wheel_dir)], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    wheel = next(wheel_dir.glob("*.whl"))
+    names = set(zipfile.ZipFile(wheel).namelist())
+    for member in ("pyanalysis/model/jsbsim_root/aircraft/P1127/P1127.xml",
+                   "pyanalysis/model/jsbsim_root/aircraft/P1127/hover500.xml",
+                   "pyanalysis/model/jsbsim_root/engine/Pegasus.xml",
+                   "pyanalysis/model/jsbsim_root/systems/P1127-fcs.xml",
+                   "pyanalysis/model/jsbsim_root/scripts/accel_transition.xml",
+                   "pyanalysis/thesis/data/table1_hawker_siddeley.csv"):
+        assert member in names, member
+    site = tmp_path / "site"
+    out = subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--target", str(site), str(wheel)],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    code = ("import pyanalysis, pathlib; f = pyanalysis.load_fdm(); "
+            "assert pathlib.Path(pyanalysis.__file__).is_relative_to(pathlib.Path(r'%s')); "
+            "print(len(pyanalysis.load_table1()), f['inertia/weight-lbs'])" % site)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env["PYTHONPATH"] = str(site)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=120, cwd="/", env=env)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.split()[0] == "7"
