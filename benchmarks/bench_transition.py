@@ -1,10 +1,13 @@
-"""The main job's wall time, and the cost of one linearization point beside FGLinearization's.
+"""The main job's wall time and where it goes; one linearization point beside FGLinearization's.
 
-Targets (transitions issue): ``python scripts/accel_transition.py`` under 10 s on a
-2-core machine. Prints the median of --repeat runs of the whole script (a fresh
-process each, figures included), and, at the 150 kt level trim, the FDM
-evaluations and seconds of one pyanalysis.linearize point beside one
-jsbsim.FGLinearization. Run: ``python benchmarks/bench_transition.py [--repeat N]``.
+Target (the house issue): ``python scripts/accel_transition.py`` in at most 2 s end to
+end on a 2-core machine, figures included. Prints the median of --repeat runs of the
+whole script (a fresh process each), then the breakdown of its phases measured one
+after another in one process (the script overlaps the FGLinearization cross-check,
+in a forked process, with the tables and figures, so its wall time is less than the
+sum), and, at the 150 kt level trim, the FDM evaluations and seconds of one
+pyanalysis.linearize point beside one jsbsim.FGLinearization.
+Run: ``python benchmarks/bench_transition.py [--repeat N]``.
 """
 
 from __future__ import annotations
@@ -30,6 +33,48 @@ def whole_script(repeat: int) -> list[float]:
                            check=True, capture_output=True)
             times.append(time.perf_counter() - t0)
     return times
+
+
+def imports_s(repeat: int) -> float:
+    """Seconds a fresh interpreter takes to start and import what the main job imports."""
+    code = ("import pyanalysis.cli.accel_transition, pyanalysis.fdm.transitions, pyanalysis.report.export, "
+            "pyanalysis.report.plots, jsbsim")
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def breakdown() -> dict:
+    """Seconds of each phase of the main job, run one after another in this process."""
+    import pandas as pd
+
+    from pyanalysis.fdm import transitions as T
+    from pyanalysis.report.export import derivative_table, hawker_siddeley_table, root_table, write_csv, UNITS
+    from pyanalysis.report.plots import transition_figures
+
+    out = {}
+    t0 = time.perf_counter()
+    tr = T.fly_accelerating(fglin_above_kts=None, every_kts=1e9)
+    out["flight (JSBSim script, 120 Hz)"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    tr = T.fly_accelerating(fglin_above_kts=None)
+    out["linearization, both pipelines (27 points)"] = time.perf_counter() - t0 - out["flight (JSBSim script, 120 Hz)"]
+    t0 = time.perf_counter()
+    T.CrossCheck(tr.points, 30.0, background=False).attach()
+    out["FGLinearization cross-check (in the background in the script)"] = time.perf_counter() - t0
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        derivs = pd.concat([derivative_table(tr.points), hawker_siddeley_table(tr.points)], ignore_index=True)
+        roots = root_table(tr.points)
+        write_csv(derivs, Path(tmp) / "d.csv", UNITS, "bench")
+        out["tables"] = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        transition_figures(tr.timeseries, derivs, roots, Path(tmp) / "figures", transition="accelerating")
+        out["figures"] = time.perf_counter() - t0
+    return out
 
 
 def one_point(repeat: int) -> dict:
@@ -67,7 +112,10 @@ def main(argv=None) -> int:
         ap.error("--repeat must be at least 1")
     t = whole_script(args.repeat)
     print(f"python scripts/accel_transition.py: median {statistics.median(t):.2f} s over {args.repeat} runs "
-          f"(min {min(t):.2f}, max {max(t):.2f}; target < 10 s)")
+          f"(min {min(t):.2f}, max {max(t):.2f}; target <= 2 s)")
+    print(f"  start and imports (fresh process)                    {imports_s(args.repeat):6.2f} s")
+    for phase, seconds in breakdown().items():
+        print(f"  {phase:<53}{seconds:6.2f} s")
     p = one_point(max(args.repeat, 5))
     print(f"one linearization point at 150 kt: pyanalysis.linearize {p['ours_s'] * 1e3:.2f} ms "
           f"({p['ours_evals']} FDM evaluations); FGLinearization {p['fglin_s'] * 1e3:.2f} ms "

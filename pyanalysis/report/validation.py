@@ -21,6 +21,7 @@ import numpy as np
 import pandas as pd
 
 from ..model import AircraftData, FlightState
+from ..units import IN_PER_FT
 from ..thesis.closed_form import derivatives
 from ..thesis.table1 import load_table1
 from ..thesis.transitions import accelerating, isa_density, moment_trim_stick
@@ -132,7 +133,7 @@ def _with_tail_span(d: AircraftData, span_in: float) -> AircraftData:
     """The tailplane with another span at the model's chords (App. A: 67 in and 21 in):
     S_T = span (c_r + c_t) / 2."""
     mean_chord_in = 0.5 * (d.prop("geometry/htail-root-chord-in") + d.prop("geometry/htail-tip-chord-in"))
-    return replace(d, S_T_ft2=span_in * mean_chord_in / 144.0)
+    return replace(d, S_T_ft2=span_in * mean_chord_in / IN_PER_FT**2)
 
 
 def _with_radius_of_gyration(d: AircraftData, ratio: float) -> AircraftData:

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..units import IN_PER_FT
+
 from .validation import (TARGET, closed_form_at_table1, load_table1, mw_cg_near, report, section_vi_roots,
                          sensitivity, xu_breakdown)
 
@@ -47,7 +49,11 @@ def page(d) -> str:
     ratio_mq = float(np.median(cf.Mq_b[1:] / t.Mq_w[1:]))
     xu_ratio = float(np.median(cf.Xu_b / t.Xu_b))
     b = xu_breakdown(d, 100)
+    # The thesis's CG range is 0.095-0.145 MAC (Sec. II): its aft end.
     mw110, mw110_aft = mw_cg_near(d), mw_cg_near(d, cg_mac=0.145)
+    cg_mac = (d.x_cg_in - d.mac_leading_edge_x_in) / (d.c_bar_ft * IN_PER_FT)
+    cg_ahead_in = d.x_ac_in - d.x_cg_in
+    ky = d.pitch_radius_of_gyration_ratio
     thrust = b["cold nozzles"] + b["hot nozzles"]
 
     def fmt_miss(k):
@@ -133,7 +139,7 @@ Their plausible ranges move M_q by at most
 from a factor of {ratio_mq:.1f}: the product S_T a_T l_t^2 / I_yy of the real
 aircraft is about {1 / ratio_mq:.2f} of this model's. A hypothesis, not a
 finding: I_yy is the likeliest single cause (a radius of gyration well above a
-fighter's typical 0.36 L/2 would do it), but nothing independent pins it; the
+fighter's typical {ky:.2f} L/2 would do it), but nothing independent pins it; the
 figure is recorded, not tuned.
 
 **Z_w** meets the target at every row: it is dominated by the wing-body lift
@@ -155,8 +161,8 @@ modes at the end. The severity does not: the oscillation near 110 kt doubles
 in several seconds, not 2.5 s, and the nonaccelerating transition is not
 unstable at 90-125 kt. Both are M_w about the CG, the derivative the thesis
 calls "the most important" (Sec. VI): here it is only slightly positive near
-110 kt ({mw110:+.4f} 1/(ft s)), since the CG lies 6 in ahead of the
-wing-body a.c. (CG estimate, 0.12 MAC) and the M_w at the a.c. is below Hawker
+110 kt ({mw110:+.4f} 1/(ft s)), since the CG lies {cg_ahead_in:.2g} in ahead of the
+wing-body a.c. (CG estimate, {cg_mac:.2f} MAC) and the M_w at the a.c. is below Hawker
 Siddeley's (above); with the CG at the aft end of the thesis's range (0.145
 MAC) it would be {mw110_aft:+.4f}. The CG is not moved for that: nothing
 independent places it.
