@@ -129,11 +129,14 @@ def main(argv=None) -> int:
     if not args.no_figures:
         progress("drawing figures")
         from ..report.plots import transition_figures
-        transition_figures(tr.timeseries, derivs, root_table(tr.points), out / "figures", transition="accelerating")
+        transition_figures(tr.timeseries, derivs, None, out / "figures", transition="accelerating")
     progress("FGLinearization cross-check")
     cross_check.attach()
     roots = root_table(tr.points)
     write_csv(roots, out / "roots.csv", ROOT_UNITS, "P.1127 accelerating transition: roots about the CG")
+    if not args.no_figures:
+        from ..report.plots import root_figures
+        root_figures(roots, out / "figures", transition="accelerating")  # with the cross-check's roots
     progress.done()
     print(summary(tr, derivs, roots))
     print(f"wrote {out}/ (timeseries.csv, derivatives.csv, roots.csv, table1_comparison.md"

@@ -218,10 +218,14 @@ class CrossCheck:
         self.points = [p for p in points if p.V_kts > above_kts]
         states = [p.state for p in self.points]
         self._pool = None
-        if background and "fork" in mp.get_all_start_methods() and (os.cpu_count() or 1) > 1 and states:
+        cores = os.cpu_count() or 1
+        if background and "fork" in mp.get_all_start_methods() and cores > 1 and states:
             from concurrent.futures import ProcessPoolExecutor
-            self._pool = ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context("fork"))
-            self._future = self._pool.submit(fglinearization_eigenvalues, states, root)
+            # One worker per core, the points dealt out in turn: the caller's own work
+            # (tables, figures) shares the cores with them.
+            n = min(cores, len(states))
+            self._pool = ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("fork"))
+            self._futures = [self._pool.submit(fglinearization_eigenvalues, states[i::n], root) for i in range(n)]
         else:
             self._eig = fglinearization_eigenvalues(states, root) if states else []
 
@@ -229,10 +233,12 @@ class CrossCheck:
         """Wait for the cross-check and put its eigenvalues on the points (``fglin``)."""
         if self._pool is not None:
             try:
-                self._eig = self._future.result()
+                parts = [f.result() for f in self._futures]
             finally:
                 self._pool.shutdown()
                 self._pool = None
+            n = len(parts)
+            self._eig = [parts[i % n][i // n] for i in range(sum(len(p) for p in parts))]
         for p, eig in zip(self.points, self._eig):
             p.fglin = eig
         return self.points

@@ -1,31 +1,46 @@
-"""Figures of a transition in the style of the thesis (GAM/AE/68-11, Figs. 15-42).
+"""Figures of a transition in the manner of the thesis (GAM/AE/68-11, Figs. 15-42).
 
-The functions read the project's CSV tables as :class:`pandas.DataFrame`
-(``pandas.read_csv(path, comment="#")``), write PNG files into an output
-folder (created if needed) and return the list of paths written:
+:func:`transition_figures` draws a transition as five multi-panel figures
+from the project's CSV tables, read as :class:`pandas.DataFrame`
+(``pandas.read_csv(path, comment="#")``):
 
-* :func:`performance_figures` -- nozzle angle, angle of attack and climb angle
-  against speed (thesis Figs. 15-18), from ``timeseries.csv``;
-* :func:`derivative_figures` -- one figure per derivative against speed, a line
-  per source (thesis Figs. 19-26 about the wing-body a.c., 27-36 about the CG),
+* ``performance.png`` -- nozzle angle, angle of attack and climb angle against
+  airspeed (thesis Figs. 15-18), from ``timeseries.csv``;
+* ``derivatives_body_ac.png``, ``derivatives_body_cg.png``,
+  ``derivatives_wind_ac.png`` -- a 2 x 5 grid, one panel per derivative of
+  :data:`pyanalysis.derivatives.DERIVATIVES` against airspeed, a line per
+  source (thesis Figs. 19-26 about the wing-body a.c., 27-36 about the CG),
   from ``derivatives.csv``;
-* :func:`root_figures` -- the stability roots in the complex plane, one figure
-  per speed band (thesis Figs. 37-42), from ``roots.csv``;
-* :func:`all_figures` -- the three together.
+* ``roots.png`` -- the stability roots in the complex plane, one panel per
+  speed band of the thesis (Figs. 37-38 accelerating, 39-42
+  nonaccelerating), from ``roots.csv``.
+
+:func:`performance_figures`, :func:`derivative_figures` and
+:func:`root_figures` write one group each. Every panel's title cites the
+thesis figure it corresponds to *for that transition*, or says "no thesis
+figure" (:func:`thesis_figure`, :func:`thesis_caption`); the figure's title
+says which thesis figures it compares with and why some panels have none.
 
 Missing data never raises, except a missing *required* column
-(:class:`ValueError` naming it): rows with non-finite values are dropped, a
-source with no finite value of a derivative is left out of that figure, and a
-figure with nothing to show is still written, with a "no data" note, so the
-set of file names depends only on the arguments.
+(:class:`ValueError` naming it) and an unknown transition: rows with
+non-finite values are dropped, a source with no finite value of a derivative
+is left out of that panel, and a panel with nothing to show gets a "no data"
+note; the files are written whatever the data, so the set of file names
+depends only on the arguments.
 
-The module selects matplotlib's non-interactive Agg backend before importing
-pyplot and closes every figure it opens.
+The figures are drawn for speed (the five take well under a second): few
+figures, fixed margins (``subplots_adjust``, no ``tight_layout``), titles at a
+fixed position, at most about five ticks an axis and none outside the view,
+one legend per figure, one line per source per panel, the derivative figure
+built once and redrawn for each axes system, unhinted text and fast PNG
+compression, at :data:`DPI` dots per inch. The module selects matplotlib's
+non-interactive Agg backend before importing pyplot, sets its style only
+inside :func:`matplotlib.rc_context`, and closes every figure it opens.
 """
 
 from __future__ import annotations
 
-import re
+import functools
 from pathlib import Path
 from typing import Iterable, Sequence
 
@@ -35,80 +50,271 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from matplotlib.colors import FuncNorm  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.ticker import FixedLocator, MaxNLocator  # noqa: E402
+from matplotlib.transforms import ScaledTranslation  # noqa: E402
 
-from .axes import DERIVATIVES  # noqa: E402
+from ..derivatives import DERIVATIVES, UNITS  # noqa: E402
 
 __all__ = [
+    "TRANSITIONS",
     "PERFORMANCE_REQUIRED",
     "DERIVATIVE_REQUIRED",
     "ROOT_REQUIRED",
+    "DERIVATIVE_AXES",
     "DERIVATIVE_LABELS",
-    "DERIVATIVE_UNITS",
-    "THESIS_FIGURES",
+    "ROOT_BANDS_KTS",
+    "LOW_SPEED_KTS",
+    "ANGLE_FLAT_TOL_DEG",
+    "ANGLE_FLAT_HALF_RANGE_DEG",
+    "DERIVATIVE_FLAT_TOL",
+    "DPI",
+    "FILE_NAMES",
+    "thesis_figure",
+    "thesis_caption",
+    "transition_figures",
     "performance_figures",
     "derivative_figures",
     "root_figures",
-    "all_figures",
 ]
 
+TRANSITIONS = ("accelerating", "nonaccelerating")
+"""The thesis's transitions: ``accelerating`` (Appendix B: constant attitude
+and RPM, nozzles retracting) and ``nonaccelerating`` (Appendix C: steady
+level flight at each speed)."""
+
 PERFORMANCE_REQUIRED = ("V_kts", "nozzle_deg", "alpha_deg", "gamma_deg")
-"""Columns :func:`performance_figures` needs in the time series."""
+"""Columns the time series needs; ``t_s``, if present and finite, orders the points."""
 
 DERIVATIVE_REQUIRED = ("V_kts", "source", "axes")
-"""Columns :func:`derivative_figures` needs; derivative columns are optional."""
+"""Columns ``derivatives.csv`` needs; the derivative columns are optional."""
 
 ROOT_REQUIRED = ("V_kts", "re", "im")
-"""Columns :func:`root_figures` needs; ``source`` is optional."""
+"""Columns ``roots.csv`` needs; ``source`` is optional."""
+
+DERIVATIVE_AXES = ("body_ac", "body_cg", "wind_ac")
+"""The axes of ``derivatives.csv``, in the order their figures are written."""
+
+FILE_NAMES = ("performance.png", "derivatives_body_ac.png", "derivatives_body_cg.png",
+              "derivatives_wind_ac.png", "roots.png")
+"""The files :func:`transition_figures` writes, in the order it returns them."""
 
 DERIVATIVE_LABELS = {
     "Xu": r"$X_u$", "Xw": r"$X_w$", "Zu": r"$Z_u$", "Zw": r"$Z_w$", "Zwdot": r"$Z_{\dot w}$",
     "Zq": r"$Z_q$", "Mu": r"$M_u$", "Mw": r"$M_w$", "Mwdot": r"$M_{\dot w}$", "Mq": r"$M_q$",
 }
-"""Mathtext symbol of each derivative."""
+"""Mathtext symbol of each derivative (units: :data:`pyanalysis.derivatives.UNITS`)."""
 
-DERIVATIVE_UNITS = {
-    "Xu": "1/s", "Xw": "1/s", "Zu": "1/s", "Zw": "1/s", "Zwdot": "dimensionless",
-    "Zq": "ft/s per rad/s", "Mu": "1/(ft s)", "Mw": "1/(ft s)", "Mwdot": "1/ft", "Mq": "1/s",
-}
-"""Units of the derivatives, as in ``derivatives.csv``."""
+ROOT_BANDS_KTS = {"accelerating": (30.0,), "nonaccelerating": (25.0, 90.0, 125.0)}
+"""Speeds [kt] splitting the root panels, as the thesis's Figs. 37-38
+(0-30, 30+ kt) and 39-42 (0-25, 25-90, 90-125, 125+ kt). A root at a split
+speed goes into the faster band."""
 
-THESIS_FIGURES = {
-    "body_ac": {"Xu": 19, "Xw": 20, "Zu": 21, "Zw": 22, "Mu": 23, "Mw": 24, "Mwdot": 25, "Mq": 26},
-    "body_cg": {"Xu": 27, "Xw": 28, "Zu": 29, "Zw": 30, "Zwdot": 31, "Zq": 32, "Mu": 33, "Mw": 34,
-                "Mwdot": 35, "Mq": 36},
+LOW_SPEED_KTS = 5.0
+"""Airspeed [kt] at and below which angle of attack and climb angle do not set
+the y range of their panels.
+
+Both are angles of the velocity vector (alpha from w/u, gamma from the
+vertical and horizontal speeds). Near V = 0 they are ratios of two velocity
+components that are both nearly zero, hence meaningless: at 0.1 kt the
+accelerating transition has alpha = -81 deg and gamma = +87 deg, which would
+squash the rest of the transition into a few pixels. Those points are still
+drawn (clipped), the y limits come from the points faster than this, and the
+panel says so."""
+
+ANGLE_FLAT_TOL_DEG = 1e-3
+"""Data span [deg] below which an angle panel is taken as constant.
+
+The steady transition's climb angle is 0 up to round-off (1e-14 deg), and
+trimmed angles are constant up to the trim tolerance. Autoscaling such data
+fills the axis with noise; a span below a thousandth of a degree is not a
+variation anyone reads off a plot of a transition. Such a panel is centred on
+the mean with a half-range of :data:`ANGLE_FLAT_HALF_RANGE_DEG`."""
+
+ANGLE_FLAT_HALF_RANGE_DEG = 1.0
+"""Half-range [deg] of the y axis of an angle panel whose data are constant
+(see :data:`ANGLE_FLAT_TOL_DEG`)."""
+
+DERIVATIVE_FLAT_TOL = 1e-12
+"""Data span, in the derivative's own unit, below which a derivative panel is
+taken as constant (e.g. a Z_wdot that is zero up to round-off everywhere).
+
+The derivatives are at most of order 10, so their round-off is below 1e-13
+(and ``derivatives.csv`` writes values below 1e-12 of a column's largest as
+0), while the smallest genuine variation along a transition (M_u, M_wdot, of
+order 1e-4 in 1/(ft s) and 1/ft) is above 1e-7. Such a panel is centred on
+the value with a half-range of a tenth of its magnitude, at least 1e-3."""
+
+DPI = 100
+"""Resolution of the PNG files [dots per inch]."""
+
+# Style, applied only inside rc_context: unhinted text renders faster (the Agg
+# backend rasterises every glyph in Python); small values get a x10^n offset
+# instead of long tick labels that collide with the axis labels.
+_STYLE = {"text.hinting": "no_hinting", "axes.formatter.limits": (-3, 4), "font.size": 9.0,
+          "axes.titlesize": "small", "axes.labelsize": "medium", "legend.fontsize": "small"}
+# zlib level 1: a third of the default's encoding time, files a few per cent larger.
+_SAVE_KW = dict(dpi=DPI, pil_kwargs={"compress_level": 1})
+
+_PERFORMANCE_PANELS = (
+    # column, y label, title (plain Unicode: a mathtext label costs a parse per figure)
+    ("nozzle_deg", "Nozzle angle \u03b4j (deg from aft)", "Nozzle angle"),
+    ("alpha_deg", "Angle of attack \u03b1 (deg)", "Angle of attack"),
+    ("gamma_deg", "Climb angle \u03b3 (deg)", "Angle of climb"),
+)
+_VELOCITY_ANGLES = {"alpha_deg": "\u03b1", "gamma_deg": "\u03b3"}
+
+# Thesis figures by transition, group and key (time-series column, derivative
+# name, or index of the speed band). A key missing here has no thesis figure.
+_BODY_AC = {"Xu": 19, "Xw": 20, "Zu": 21, "Zw": 22, "Mu": 23, "Mw": 24, "Mwdot": 25, "Mq": 26}
+_BODY_CG = {"Xu": 27, "Xw": 28, "Zu": 29, "Zw": 30, "Zwdot": 31, "Zq": 32, "Mu": 33, "Mw": 34,
+            "Mwdot": 35, "Mq": 36}
+_THESIS_FIGURES = {
+    "accelerating": {
+        "performance": {"nozzle_deg": 15, "alpha_deg": 17, "gamma_deg": 18},
+        "body_ac": _BODY_AC,       # the comparison with Hawker Siddeley
+        "body_cg": _BODY_CG,       # Figs. 27-36 show both transitions
+        "wind_ac": {},
+        "roots": {0: 37, 1: 38},
+    },
+    "nonaccelerating": {
+        "performance": {"nozzle_deg": 16},
+        "body_ac": {},
+        "body_cg": _BODY_CG,
+        "wind_ac": {},
+        "roots": {0: 39, 1: 40, 2: 41, 3: 42},
+    },
 }
-"""Thesis figure number of each derivative, by axes (Figs. 19-26 compare with
-Hawker Siddeley about the wing-body a.c.; Figs. 27-36 are about the CG)."""
+_THESIS_BANDS = {37: "0-30 kt", 38: "30-135 kt", 39: "0-25 kt", 40: "25-90 kt", 41: "90-125 kt", 42: "125+ kt"}
 
 _AXES_TEXT = {
-    "body_cg": "body axes, moment reference at the CG",
-    "body_ac": "body axes, moment reference at the wing-body a.c.",
-    "wind_ac": "wind axes, moment reference at the wing-body a.c.",
+    "body_cg": "body axes, moments about the CG",
+    "body_ac": "body axes, moments about the wing-body a.c.",
+    "wind_ac": "wind axes, moments about the wing-body a.c.",
 }
 
 _SOURCE_STYLE = {
     "jsbsim": dict(color="C0", linestyle="-", marker="", label="JSBSim"),
     "closed_form": dict(color="C1", linestyle="--", marker="", label="closed form (thesis Sec. IV)"),
-    "hawker_siddeley": dict(color="k", linestyle="none", marker="o", markersize=6,
+    "hawker_siddeley": dict(color="k", linestyle="none", marker="o", markersize=5,
                             markerfacecolor="none", label="Hawker Siddeley (Table I)"),
 }
-_SOURCE_ORDER = ("jsbsim", "closed_form", "hawker_siddeley")
-_ROOT_MARKERS = {"jsbsim": "o", "closed_form": "^", "hawker_siddeley": "s"}
-_EXTRA_MARKERS = ("D", "v", "P", "X", "*", "<", ">")
-
-# Thesis root figures for the speed bands it used.
-_ROOT_FIGURE_SETS = {
-    (30.0,): ("accelerating transition", (37, 38)),
-    (25.0, 90.0, 125.0): ("nonaccelerating transition", (39, 40, 41, 42)),
-}
+_SOURCE_LABELS = {"fglinearization": "JSBSim FGLinearization"}
+_SOURCE_ORDER = ("jsbsim", "closed_form", "hawker_siddeley", "fglinearization")
+# Root markers: (marker, size, zorder); the larger squares behind the others.
+_ROOT_MARKERS = {"jsbsim": ("o", 26, 3.0), "closed_form": ("^", 22, 3.1), "fglinearization": ("s", 44, 2.9),
+                 "hawker_siddeley": ("D", 22, 3.2)}
+_EXTRA_MARKERS = ("v", "P", "X", "*", "<", ">", "h")
 
 _V_LABEL = "Airspeed V (kt)"
+_NOTE = dict(fontsize="x-small", color="0.3",
+             bbox=dict(facecolor="white", alpha=0.8, edgecolor="none", pad=1.0))
+
+
+def _styled(func):
+    """Run ``func`` inside :func:`matplotlib.rc_context` with the module's style."""
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        with matplotlib.rc_context(_STYLE):
+            return func(*args, **kwargs)
+    return wrapper
+
+
+# --------------------------------------------------------------------------- captions
+
+def _check_transition(transition: str) -> str:
+    if transition not in TRANSITIONS:
+        raise ValueError(f"transition must be one of {', '.join(map(repr, TRANSITIONS))}, got {transition!r}")
+    return transition
+
+
+def thesis_figure(transition: str, group: str, key) -> int | None:
+    """The thesis figure a panel corresponds to, or None if the thesis has none.
+
+    Parameters
+    ----------
+    transition : {"accelerating", "nonaccelerating"}
+    group : {"performance", "body_ac", "body_cg", "wind_ac", "roots"}
+        The figure: performance, a derivative figure by axes, or the roots.
+    key : str or int
+        The panel: a time-series column (``"nozzle_deg"``, ``"alpha_deg"``,
+        ``"gamma_deg"``), a derivative name (``"Xu"`` ...), or the index of
+        a speed band of :data:`ROOT_BANDS_KTS`.
+
+    Returns
+    -------
+    int or None
+        Figs. 15/16 nozzle angle (accelerating/nonaccelerating); 17 angle of
+        attack and 18 climb angle (accelerating only); 19-26 the accelerating
+        transition's derivatives against Hawker Siddeley's (body axes at the
+        wing-body a.c.; none for Z_wdot, Z_q); 27-36 the derivatives about
+        the CG (both transitions); 37-38 and 39-42 the roots by speed band.
+        None for the wind axes, which the thesis does not plot.
+
+    Raises
+    ------
+    ValueError
+        If ``transition`` is not one of :data:`TRANSITIONS`.
+    """
+    return _THESIS_FIGURES[_check_transition(transition)].get(group, {}).get(key)
+
+
+def thesis_caption(transition: str, group: str, key) -> str:
+    """The note on a panel's title about its thesis figure (see :func:`thesis_figure`).
+
+    Parameters
+    ----------
+    transition, group, key
+        As for :func:`thesis_figure`.
+
+    Returns
+    -------
+    str
+        ``"cf. thesis Fig. N"`` (for a root panel whose band differs from the
+        thesis's, with the thesis's band: ``"cf. thesis Fig. 38, 30-135
+        kt"``), or ``"no thesis figure"``; the figure's title says why.
+
+    Raises
+    ------
+    ValueError
+        If ``transition`` is not one of :data:`TRANSITIONS`.
+    """
+    n = thesis_figure(transition, group, key)
+    if n is None:
+        return "no thesis figure"
+    if group == "roots" and n == 38:
+        return f"cf. thesis Fig. {n}, {_THESIS_BANDS[n]}"
+    return f"cf. thesis Fig. {n}"
+
+
+def _figure_caption(transition: str, group: str) -> str:
+    """The title of a figure: the transition, what is plotted, the thesis figures."""
+    lead = f"{_check_transition(transition).capitalize()} transition"
+    if group == "performance":
+        if transition == "accelerating":
+            return f"{lead}: performance (cf. thesis Figs. 15, 17, 18)"
+        return (f"{lead}: performance (cf. thesis Fig. 16; the thesis has no angle-of-attack or "
+                f"climb-angle figure for this transition)")
+    if group == "roots":
+        figs = sorted(_THESIS_FIGURES[transition]["roots"].values())
+        return f"{lead}: stability roots about the CG (cf. thesis Figs. {figs[0]}-{figs[-1]})"
+    text = f"{lead}: derivatives, {_AXES_TEXT.get(group, group)}"
+    if group == "body_cg":
+        return text + " (cf. thesis Figs. 27-36, which show both transitions)"
+    if group == "body_ac":
+        if transition == "accelerating":
+            return text + (" (cf. thesis Figs. 19-26, the comparison with Hawker Siddeley, "
+                           "who gave no Z_wdot, Z_q)")
+        return text + (" (no thesis figure: Figs. 19-26 compare the accelerating transition "
+                       "with Hawker Siddeley)")
+    return text + " (no thesis figure)"
 
 
 # --------------------------------------------------------------------------- helpers
 
 def _require(df: pd.DataFrame, columns: Iterable[str], what: str) -> None:
-    """Raise ValueError naming the first required column missing from ``df``."""
+    """Raise ValueError naming the required columns missing from ``df``."""
     if not isinstance(df, pd.DataFrame):
         raise TypeError(f"{what}: expected a pandas DataFrame, got {type(df).__name__}")
     missing = [c for c in columns if c not in df.columns]
@@ -121,129 +327,306 @@ def _numeric(s: pd.Series) -> np.ndarray:
     return pd.to_numeric(s, errors="coerce").to_numpy(dtype=float)
 
 
-def _slug(text: str) -> str:
-    return re.sub(r"[^a-z0-9]+", "_", text.lower()).strip("_")
-
-
 def _out(out_dir: Path | str) -> Path:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     return out
 
 
-def _no_data(ax, text: str = "no data") -> None:
-    ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center", color="0.4")
+def _no_data(ax, text: str = "no data"):
+    return ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center", color="0.4")
 
 
 def _save(fig, path: Path) -> Path:
+    """Write ``fig`` to ``path`` and close it (also if writing fails)."""
     try:
-        fig.savefig(path, dpi=110)
+        fig.savefig(path, **_SAVE_KW)
     finally:
         plt.close(fig)
     return path
 
 
-def _layout(fig) -> None:
-    # Fixed margins (room for a two-line title): tight_layout costs a draw per figure.
-    fig.subplots_adjust(left=0.15, right=0.96, bottom=0.12, top=0.86)
+def _title(ax, text: str) -> None:
+    # A fixed title position: matplotlib's automatic one measures every axis's
+    # tick labels at draw time, a large part of the cost of a panel.
+    ax.set_title(text, y=1.0, pad=4.0)
 
 
-def _fmt(v: float) -> str:
-    return f"{v:g}"
+def _sources(present: Iterable[str]) -> list[str]:
+    present = list(dict.fromkeys(present))
+    return [s for s in _SOURCE_ORDER if s in present] + sorted(s for s in present if s not in _SOURCE_ORDER)
+
+
+class _InViewLocator(MaxNLocator):
+    """:class:`~matplotlib.ticker.MaxNLocator` without the ticks beyond the view limits.
+
+    Matplotlib makes a tick (two marks, a grid line, two labels) for every
+    location the locator returns, including the one or two beyond each end;
+    ticks are most of the cost of drawing a panel.
+    """
+
+    def tick_values(self, vmin, vmax):
+        locs = super().tick_values(vmin, vmax)
+        lo, hi = sorted((vmin, vmax))
+        eps = 1e-9 * (hi - lo)
+        return locs[(locs >= lo - eps) & (locs <= hi + eps)]
+
+
+def _lean_ticks(*axes, nx: int = 5, ny: int = 4) -> None:
+    """At most ``nx``/``ny`` + 1 ticks on each axis, none outside the view."""
+    for ax in axes:
+        ax.xaxis.set_major_locator(_InViewLocator(nbins=nx, steps=[1, 2, 2.5, 5, 10]))
+        ax.yaxis.set_major_locator(_InViewLocator(nbins=ny, steps=[1, 2, 2.5, 5, 10]))
+
+
+def _fixed_axis_labels(*axes, x_pt: float = 17.0, y_pt: float = 36.0) -> None:
+    """Put the axis labels a fixed distance (points) from the axes.
+
+    Matplotlib otherwise places them at every draw by measuring all the tick
+    labels (of every axes sharing the axis); with at most about five short
+    tick labels (see ``axes.formatter.limits`` in the style) a fixed distance
+    fits.
+    """
+    for ax in axes:
+        dpi_trans = ax.figure.dpi_scale_trans
+        ax.xaxis.set_label_coords(0.5, 0.0, transform=ax.transAxes + ScaledTranslation(0, -x_pt / 72, dpi_trans))
+        ax.yaxis.set_label_coords(0.0, 0.5, transform=ax.transAxes + ScaledTranslation(-y_pt / 72, 0, dpi_trans))
+
+
+def _flat_limits(y: np.ndarray, tol: float, half_range: float | None = None) -> tuple[float, float] | None:
+    """y limits centred on ``y`` if its span is below ``tol``, else None.
+
+    ``half_range`` defaults to a tenth of the value's magnitude, at least 1e-3.
+    """
+    if y.size == 0:
+        return None
+    lo, hi = float(np.min(y)), float(np.max(y))
+    if hi - lo >= tol:
+        return None
+    c = 0.5 * (lo + hi)
+    if abs(c) < tol:
+        c = 0.0
+    h = half_range if half_range is not None else max(0.1 * abs(c), 1e-3)
+    return c - h, c + h
+
+
+def _span_limits(y: np.ndarray, margin: float = 0.05) -> tuple[float, float]:
+    lo, hi = float(np.min(y)), float(np.max(y))
+    pad = margin * (hi - lo)
+    return lo - pad, hi + pad
 
 
 # --------------------------------------------------------------------------- performance
 
-_PERFORMANCE = (
-    # column, file stem, y label, title, thesis figures
-    ("nozzle_deg", "nozzle_vs_speed", r"Nozzle angle $\delta_j$ (deg from aft)", "Nozzle angle",
-     "cf. thesis Figs. 15 (accelerating), 16 (nonaccelerating)"),
-    ("alpha_deg", "alpha_vs_speed", r"Angle of attack $\alpha$ (deg)", "Angle of attack",
-     "cf. thesis Fig. 17"),
-    ("gamma_deg", "climb_angle_vs_speed", r"Climb angle $\gamma$ (deg)", "Angle of climb",
-     "cf. thesis Fig. 18"),
-)
+@_styled
+def _performance_figure(timeseries: pd.DataFrame, transition: str):
+    """Build (not save) the performance figure; the caller closes it."""
+    _require(timeseries, PERFORMANCE_REQUIRED, "timeseries")
+    _check_transition(transition)
+    ts = timeseries
+    v = _numeric(ts["V_kts"])
+    t = _numeric(ts["t_s"]) if "t_s" in ts.columns else np.full(len(ts), np.nan)
+    # Time order if there is a time; the steady transition (t_s NaN) in speed order.
+    order = np.argsort(t, kind="stable") if np.isfinite(t).any() else np.argsort(v, kind="stable")
+    v = v[order]
+    fig, axs = plt.subplots(1, 3, figsize=(13.0, 3.9), dpi=DPI)
+    fig.subplots_adjust(left=0.055, right=0.99, bottom=0.13, top=0.83, wspace=0.24)
+    fig.suptitle(_figure_caption(transition, "performance"), x=0.01, ha="left", fontsize="medium")
+    for ax, (col, ylabel, title) in zip(axs, _PERFORMANCE_PANELS):
+        y = _numeric(ts[col])[order]
+        ok = np.isfinite(v) & np.isfinite(y)
+        if col == "gamma_deg":
+            ax.axhline(0.0, color="0.6", linewidth=0.8)
+        if ok.any():
+            ax.plot(v[ok], y[ok], "-", color="C0", marker="." if ok.sum() < 60 else "", markersize=4)
+            sel, note = ok, None
+            if col in _VELOCITY_ANGLES:
+                fast = ok & (v > LOW_SPEED_KTS)
+                if fast.any() and (ok & ~fast).any():
+                    sel = fast
+                    note = (f"{_VELOCITY_ANGLES[col]} undefined near V = 0; "
+                            f"y range from V > {LOW_SPEED_KTS:g} kt")
+            lim = _flat_limits(y[sel], ANGLE_FLAT_TOL_DEG, ANGLE_FLAT_HALF_RANGE_DEG)
+            if lim is None and sel is not ok:
+                lim = _span_limits(y[sel])
+            if lim is not None:
+                ax.set_ylim(*lim)
+            if note is not None:
+                # In the right-hand corner (top or bottom) away from the faster half's data.
+                lo, hi = lim if lim is not None else (float(np.min(y[sel])), float(np.max(y[sel])))
+                xr = v[sel] >= 0.5 * (np.min(v[sel]) + np.max(v[sel]))
+                frac = (np.median(y[sel][xr]) - lo) / (hi - lo) if hi > lo else 0.5
+                top = frac < 0.5
+                ax.text(0.98, 0.97 if top else 0.03, note, transform=ax.transAxes, ha="right",
+                        va="top" if top else "bottom", **_NOTE)
+        else:
+            _no_data(ax)
+        ax.set_xlabel(_V_LABEL)
+        ax.set_ylabel(ylabel)
+        _title(ax, f"{title} ({thesis_caption(transition, 'performance', col)})")
+        ax.grid(True, alpha=0.3)
+    _lean_ticks(*axs)
+    _fixed_axis_labels(*axs, y_pt=30.0)
+    return fig
 
 
+@_styled
 def performance_figures(timeseries: pd.DataFrame, out_dir: Path | str,
-                        title_prefix: str = "") -> list[Path]:
-    """Plot the transition's performance against speed (thesis Figs. 15-18).
+                        transition: str = "accelerating") -> list[Path]:
+    """Plot nozzle angle, angle of attack and climb angle against speed (thesis Figs. 15-18).
+
+    One figure of three panels. The angle-of-attack and climb-angle panels
+    take their y range from the points faster than :data:`LOW_SPEED_KTS`
+    (those angles are undefined near V = 0), and a panel whose data span is
+    below :data:`ANGLE_FLAT_TOL_DEG` is centred on its value (half-range
+    :data:`ANGLE_FLAT_HALF_RANGE_DEG`) instead of magnifying round-off.
 
     Parameters
     ----------
     timeseries : pandas.DataFrame
-        The transition time series (``timeseries.csv``). Needs the columns
-        :data:`PERFORMANCE_REQUIRED` (``V_kts``, ``nozzle_deg``,
-        ``alpha_deg``, ``gamma_deg``); ``t_s``, if present, orders the points
-        in time. Rows with non-finite values are skipped per figure.
+        The transition's time series (``timeseries.csv``). Needs the columns
+        :data:`PERFORMANCE_REQUIRED`; ``t_s``, if present with finite values,
+        orders the points in time, otherwise (the nonaccelerating transition,
+        ``t_s`` NaN) they are drawn in order of speed. Rows with non-finite
+        values are skipped per panel.
     out_dir : path-like
-        Folder for the PNG files; created if needed.
-    title_prefix : str, optional
-        Text put before each title (e.g. ``"Accelerating transition"``). If
-        given, its lower-case slug also prefixes the file names, so two
-        transitions can share a folder.
+        Folder for the PNG file; created if needed.
+    transition : {"accelerating", "nonaccelerating"}, optional
+        Which transition the data are; sets the captions.
 
     Returns
     -------
     list of pathlib.Path
-        ``[<prefix_>nozzle_vs_speed.png, <prefix_>alpha_vs_speed.png,
-        <prefix_>climb_angle_vs_speed.png]`` in ``out_dir``.
+        ``[out_dir / "performance.png"]``.
 
     Raises
     ------
     ValueError
-        If a required column is missing (the message names it).
+        If a required column is missing (the message names it), or
+        ``transition`` is unknown.
     """
-    _require(timeseries, PERFORMANCE_REQUIRED, "timeseries")
-    out = _out(out_dir)
-    ts = timeseries
-    if "t_s" in ts.columns:
-        ts = ts.assign(_t=_numeric(ts["t_s"])).sort_values("_t", kind="stable")
-    stem_prefix = f"{_slug(title_prefix)}_" if _slug(title_prefix) else ""
-    title_lead = f"{title_prefix.strip()}: " if title_prefix.strip() else ""
-    v = _numeric(ts["V_kts"])
-    paths = []
-    for col, stem, ylabel, title, cite in _PERFORMANCE:
-        y = _numeric(ts[col])
-        ok = np.isfinite(v) & np.isfinite(y)
-        fig, ax = plt.subplots(figsize=(6.4, 4.4))
-        if ok.any():
-            ax.plot(v[ok], y[ok], "-", color="C0", marker="." if ok.sum() < 3 else "",
-                    label="JSBSim transition")
-            ax.legend(loc="best", fontsize="small")
-        else:
-            _no_data(ax)
-        if col == "gamma_deg":
-            ax.axhline(0.0, color="0.6", linewidth=0.8)
-        ax.set_xlabel(_V_LABEL)
-        ax.set_ylabel(ylabel)
-        ax.set_title(f"{title_lead}{title}\n({cite})", fontsize="medium")
-        ax.grid(True, alpha=0.3)
-        _layout(fig)
-        paths.append(_save(fig, out / f"{stem_prefix}{stem}.png"))
-    return paths
+    fig = _performance_figure(timeseries, transition)
+    return [_save(fig, _out(out_dir) / FILE_NAMES[0])]
 
 
 # --------------------------------------------------------------------------- derivatives
 
-def _derivative_title(name: str, axes: str) -> str:
-    text = f"{DERIVATIVE_LABELS[name]}, {_AXES_TEXT.get(axes, axes)}"
-    fig_no = THESIS_FIGURES.get(axes, {}).get(name)
-    if fig_no is not None:
-        kind = "comparison with Hawker Siddeley" if axes == "body_ac" else "at the CG"
-        text += f"\n(cf. thesis Fig. {fig_no}, {kind})"
-    return text
+class _DerivativeGrid:
+    """The 2 x 5 derivative figure, built once and redrawn for each axes system.
+
+    Reusing the figure keeps its panels, their tick artists and the
+    renderer's text caches, so the second and third figures cost about half
+    the first. :meth:`draw` removes what the previous call added (lines,
+    notes, legend) and rescales every panel. The caller closes :attr:`fig`.
+    """
+
+    @_styled
+    def __init__(self):
+        # Not sharex: sharing makes every limit change visit all the siblings;
+        # draw() sets one x range on all.
+        self.fig, axs = plt.subplots(2, 5, figsize=(15.0, 6.0), dpi=DPI)
+        self.fig.subplots_adjust(left=0.045, right=0.99, bottom=0.085, top=0.855, wspace=0.36, hspace=0.26)
+        self.panels = dict(zip(DERIVATIVES, axs.flat))
+        for name, ax in self.panels.items():
+            ax.axhline(0.0, color="0.6", linewidth=0.8)
+            ax.set_ylabel(f"{DERIVATIVE_LABELS[name]} ({UNITS[name]})")
+            ax.grid(True, alpha=0.3)
+        for ax in axs[0]:
+            ax.tick_params(labelbottom=False)
+        self.fig.supxlabel(_V_LABEL, y=0.01, fontsize="medium")
+        _lean_ticks(*axs.flat)
+        _fixed_axis_labels(*axs.flat, y_pt=40.0)
+        self._added: list = []
+
+    @_styled
+    def draw(self, derivatives: pd.DataFrame, axes: str, transition: str):
+        """Draw the rows of ``derivatives`` in ``axes``; returns :attr:`fig`."""
+        _require(derivatives, DERIVATIVE_REQUIRED, "derivatives")
+        _check_transition(transition)
+        for artist in self._added:
+            artist.remove()
+        self._added = []
+        rows = derivatives[derivatives["axes"].astype(str).to_numpy() == axes]
+        v = _numeric(rows["V_kts"])
+        src = rows["source"].astype(str).to_numpy()
+        sources = _sources(src)
+        masks = {s: (src == s) & np.isfinite(v) for s in sources}
+        self.fig.suptitle(_figure_caption(transition, axes), x=0.01, ha="left", fontsize="medium")
+        handles: dict[str, Line2D] = {}
+        drawn: dict[str, list] = {}
+        drawn_x: dict[str, list] = {}
+        for name, ax in self.panels.items():
+            drawn[name], drawn_x[name] = [], []
+            y_all = _numeric(rows[name]) if name in rows.columns else np.full(len(rows), np.nan)
+            finite = np.isfinite(y_all)
+            for k, s in enumerate(sources):
+                ok = masks[s] & finite
+                if not ok.any():
+                    continue
+                order = np.argsort(v[ok], kind="stable")
+                x, y = v[ok][order], y_all[ok][order]
+                style = dict(_SOURCE_STYLE.get(s) or dict(color=f"C{2 + k % 8}", linestyle=":", marker="",
+                                                          label=_SOURCE_LABELS.get(s, s)))
+                if style["linestyle"] != "none" and len(x) < 3:
+                    style["marker"] = "."
+                (line,) = ax.plot(x, y, **style)
+                self._added.append(line)
+                handles.setdefault(s, line)
+                drawn[name].append(y)
+                drawn_x[name].append(x)
+            if not drawn[name]:
+                self._added.append(_no_data(ax, f"no finite {name} data"))
+            _title(ax, thesis_caption(transition, axes, name))
+        xs = [x for name in drawn_x for x in drawn_x[name]]
+        xs = np.concatenate(xs) if xs else np.array([0.0, 1.0])
+        xlim = _span_limits(xs) if np.ptp(xs) > 0 else (xs[0] - 1.0, xs[0] + 1.0)
+        for ax in self.panels.values():
+            ax.set_autoscaley_on(True)
+            ax.relim()
+            ax.autoscale_view(scalex=False)
+            ax.set_xlim(*xlim)
+        for name, ax in self.panels.items():
+            lim = _flat_limits(np.concatenate(drawn[name]), DERIVATIVE_FLAT_TOL) if drawn[name] else None
+            if lim is not None:
+                ax.set_ylim(*lim)
+        if handles:
+            keep = [s for s in sources if s in handles]
+            self._added.append(self.fig.legend([handles[s] for s in keep], [handles[s].get_label() for s in keep],
+                                               loc="upper right", bbox_to_anchor=(0.99, 0.96), ncol=len(keep),
+                                               frameon=False))
+        return self.fig
+
+    @_styled
+    def save(self, path: Path) -> Path:
+        """Write the figure as drawn to ``path``."""
+        self.fig.savefig(path, **_SAVE_KW)
+        return path
 
 
-def derivative_figures(derivatives: pd.DataFrame, out_dir: Path | str,
-                       axes: str = "body_ac") -> list[Path]:
-    """Plot each longitudinal derivative against speed, a line per source.
+def _derivative_figure(derivatives: pd.DataFrame, axes: str, transition: str):
+    """Build (not save) the derivative figure of one axes; the caller closes it."""
+    _require(derivatives, DERIVATIVE_REQUIRED, "derivatives")
+    _check_transition(transition)
+    grid = _DerivativeGrid()
+    try:
+        return grid.draw(derivatives, axes, transition)
+    except BaseException:
+        plt.close(grid.fig)
+        raise
 
-    JSBSim's derivatives are drawn solid, the closed-form (thesis Sec. IV)
-    ones dashed and Hawker Siddeley's (Table I) as markers only; any other
-    source gets a dotted line. A source with no finite value of a derivative
-    is left out of that figure; a derivative with no data at all still gets
-    its file, with a "no data" note.
+
+def derivative_figures(derivatives: pd.DataFrame, out_dir: Path | str, transition: str = "accelerating",
+                       axes: Sequence[str] = DERIVATIVE_AXES) -> list[Path]:
+    """Plot the ten longitudinal derivatives against speed, a figure per axes system.
+
+    Each figure is a 2 x 5 grid, one panel per name of
+    :data:`pyanalysis.derivatives.DERIVATIVES` (units
+    :data:`pyanalysis.derivatives.UNITS`), a line per source: JSBSim solid,
+    the closed form (thesis Sec. IV) dashed, Hawker Siddeley (Table I) open
+    markers only, any other source dotted. A source with no finite value of
+    a derivative is left out of that panel; a panel with no data says so. A
+    panel whose data span is below :data:`DERIVATIVE_FLAT_TOL` is centred on
+    its value.
 
     Parameters
     ----------
@@ -253,57 +636,35 @@ def derivative_figures(derivatives: pd.DataFrame, out_dir: Path | str,
         optional.
     out_dir : path-like
         Folder for the PNG files; created if needed.
-    axes : str, optional
-        Which axes' rows to plot: ``"body_ac"`` (default; thesis Figs. 19-26),
-        ``"body_cg"`` (Figs. 27-36) or ``"wind_ac"``.
+    transition : {"accelerating", "nonaccelerating"}, optional
+        Which transition the data are; sets the captions (Figs. 19-26 only
+        for the accelerating transition, 27-36 for both).
+    axes : sequence of str, optional
+        Which axes systems to draw, default :data:`DERIVATIVE_AXES`; a figure
+        is written for each even if the table has no row in it.
 
     Returns
     -------
     list of pathlib.Path
-        ``derivative_<axes>_<name>.png`` for each name of
-        :data:`pyanalysis.axes.DERIVATIVES`, in that order.
+        ``derivatives_<axes>.png`` for each of ``axes``, in that order.
 
     Raises
     ------
     ValueError
-        If a required column is missing (the message names it).
+        If a required column is missing (the message names it), or
+        ``transition`` is unknown.
     """
     _require(derivatives, DERIVATIVE_REQUIRED, "derivatives")
+    _check_transition(transition)
     out = _out(out_dir)
-    rows = derivatives[derivatives["axes"].astype(str) == axes]
-    v_all = _numeric(rows["V_kts"])
-    present = [str(s) for s in pd.unique(rows["source"].astype(str))]
-    sources = [s for s in _SOURCE_ORDER if s in present] + sorted(s for s in present if s not in _SOURCE_ORDER)
-    paths = []
-    for name in DERIVATIVES:
-        fig, ax = plt.subplots(figsize=(6.4, 4.4))
-        drawn = 0
-        if name in rows.columns:
-            y_all = _numeric(rows[name])
-            for k, src in enumerate(sources):
-                sel = (rows["source"].astype(str) == src).to_numpy()
-                ok = sel & np.isfinite(v_all) & np.isfinite(y_all)
-                if not ok.any():
-                    continue
-                order = np.argsort(v_all[ok], kind="stable")
-                x, y = v_all[ok][order], y_all[ok][order]
-                style = dict(_SOURCE_STYLE.get(src, dict(color=f"C{2 + k % 8}", linestyle=":", marker="",
-                                                         label=src)))
-                if style["linestyle"] != "none" and len(x) < 3:
-                    style["marker"] = "."
-                ax.plot(x, y, **style)
-                drawn += 1
-        if drawn:
-            ax.legend(loc="best", fontsize="small")
-        else:
-            _no_data(ax, f"no finite {name} data ({axes})")
-        ax.axhline(0.0, color="0.6", linewidth=0.8)
-        ax.set_xlabel(_V_LABEL)
-        ax.set_ylabel(f"{DERIVATIVE_LABELS[name]} ({DERIVATIVE_UNITS[name]})")
-        ax.set_title(_derivative_title(name, axes), fontsize="medium")
-        ax.grid(True, alpha=0.3)
-        _layout(fig)
-        paths.append(_save(fig, out / f"derivative_{_slug(axes)}_{name}.png"))
+    grid = _DerivativeGrid()
+    try:
+        paths = []
+        for a in axes:
+            grid.draw(derivatives, a, transition)
+            paths.append(grid.save(out / f"derivatives_{a}.png"))
+    finally:
+        plt.close(grid.fig)
     return paths
 
 
@@ -311,31 +672,104 @@ def derivative_figures(derivatives: pd.DataFrame, out_dir: Path | str,
 
 def _bands(split_kts: Sequence[float]) -> list[tuple[float, float]]:
     edges = sorted({float(s) for s in split_kts if np.isfinite(s)})
-    lows = [-np.inf] + edges
-    highs = edges + [np.inf]
-    return list(zip(lows, highs))
+    return list(zip([-np.inf] + edges, edges + [np.inf]))
 
 
-def _band_text(lo: float, hi: float, vmin: float) -> tuple[str, str]:
-    """(label for the title, file-name part) of a speed band."""
-    if np.isinf(hi):
-        lo_txt = _fmt(lo) if np.isfinite(lo) else "0"
-        return f"{lo_txt}+ kt", f"{lo_txt}kt_up"
-    lo_txt = _fmt(lo) if np.isfinite(lo) else ("0" if not (vmin < 0) else "below")
-    if lo_txt == "below":
-        return f"below {_fmt(hi)} kt", f"below_{_fmt(hi)}kt"
-    return f"{lo_txt}-{_fmt(hi)} kt", f"{lo_txt}-{_fmt(hi)}kt"
+def _band_label(lo: float, hi: float) -> str:
+    lo_txt = f"{lo:g}" if np.isfinite(lo) else "0"
+    return f"{lo_txt}+ kt" if np.isinf(hi) else f"{lo_txt}-{hi:g} kt"
 
 
-def root_figures(roots: pd.DataFrame, out_dir: Path | str,
-                 split_kts: Sequence[float] = (30.0,)) -> list[Path]:
-    """Plot the stability roots in the complex plane, one figure per speed band.
+def _speed_norm(v: np.ndarray, split_kts: Sequence[float]) -> tuple[FuncNorm, np.ndarray]:
+    """A colour scale of speed shared by the root panels, and its colour-bar ticks.
 
-    Every root is drawn (the thesis shows only the upper half plane; here
-    both halves are plotted, the conjugates mirroring each other), coloured
-    by speed with a colour bar, with a marker shape per source (JSBSim
-    circles, closed form triangles). A band with no roots still gets its
-    file, with a "no roots" note.
+    Piecewise linear between the band edges, each band an equal share of the
+    colour map: one colour bar serves every panel and a speed has the same
+    colour in each, while a slow band's few speeds still span a visible range
+    of colours (a linear scale to 230 kt would draw 0-30 kt all alike).
+    """
+    lo = min(0.0, float(np.min(v))) if v.size else 0.0
+    hi = float(np.max(v)) if v.size else 1.0
+    edges = [lo] + [s for s in sorted(split_kts) if lo < s < hi] + [max(hi, lo + 1.0)]
+    edges = np.asarray(edges, dtype=float)
+    levels = np.linspace(0.0, 1.0, len(edges))
+    norm = FuncNorm((lambda x: np.interp(x, edges, levels), lambda y: np.interp(y, levels, edges)),
+                    vmin=edges[0], vmax=edges[-1])
+    ticks = set(np.round(edges, 1))
+    for a, b in zip(edges[:-1], edges[1:]):
+        ticks.update(t for t in MaxNLocator(nbins=3, steps=[1, 2, 2.5, 5, 10]).tick_values(a, b)
+                     if a + 0.15 * (b - a) < t < b - 0.15 * (b - a))
+    return norm, np.array(sorted(ticks))
+
+
+@_styled
+def _roots_figure(roots: pd.DataFrame, transition: str):
+    """Build (not save) the roots figure; the caller closes it."""
+    _require(roots, ROOT_REQUIRED, "roots")
+    _check_transition(transition)
+    v, re_, im = (_numeric(roots[c]) for c in ("V_kts", "re", "im"))
+    src = (roots["source"].astype(str).to_numpy() if "source" in roots.columns
+           else np.full(len(roots), "roots", dtype=object))
+    ok = np.isfinite(v) & np.isfinite(re_) & np.isfinite(im)
+    sources = _sources(src[ok])
+    extra = iter(_EXTRA_MARKERS * 4)
+    markers = {s: _ROOT_MARKERS.get(s) or (next(extra, "o"), 26, 3.3) for s in sources}
+    splits = ROOT_BANDS_KTS[transition]
+    bands = _bands(splits)
+    nrows = (len(bands) + 1) // 2
+    height = 4.0 * nrows + 0.9
+    fig, axs = plt.subplots(nrows, 2, figsize=(12.0, height), squeeze=False, dpi=DPI)
+    fig.subplots_adjust(left=0.07, right=0.885, bottom=0.55 / height, top=1.0 - 0.8 / height,
+                        wspace=0.22, hspace=0.32)
+    fig.suptitle(_figure_caption(transition, "roots"), x=0.01, ha="left", fontsize="medium")
+    norm, cticks = _speed_norm(v[ok], splits)
+    mappable = None
+    for i, ((lo, hi), ax) in enumerate(zip(bands, axs.flat)):
+        in_band = ok & (v >= lo) & (v < hi)
+        label = _band_label(lo, hi)
+        for s in sources:
+            sel = in_band & (src == s)
+            if sel.any():
+                marker, size, z = markers[s]
+                mappable = ax.scatter(re_[sel], im[sel], c=v[sel], cmap="viridis", norm=norm, marker=marker,
+                                      s=size, edgecolors="k", linewidths=0.4, zorder=z)
+        if not in_band.any():
+            _no_data(ax, f"no roots at {label}")
+        ax.axhline(0.0, color="0.5", linewidth=0.8)
+        ax.axvline(0.0, color="0.5", linewidth=0.8)
+        ax.set_xlabel("Real part (1/s)")
+        ax.set_ylabel("Imaginary part (rad/s)")
+        _title(ax, f"{label} ({thesis_caption(transition, 'roots', i)})")
+        ax.grid(True, alpha=0.3)
+    for ax in list(axs.flat)[len(bands):]:
+        ax.set_visible(False)
+    _lean_ticks(*axs.flat)
+    _fixed_axis_labels(*axs.flat, y_pt=32.0)
+    if mappable is not None:
+        sp = fig.subplotpars
+        cbar = fig.colorbar(mappable, cax=fig.add_axes([0.905, sp.bottom, 0.015, sp.top - sp.bottom]))
+        cbar.set_label(_V_LABEL)
+        cbar.set_ticks(FixedLocator(cticks))
+        handles = [Line2D([], [], linestyle="none", marker=markers[s][0], color="0.6", markeredgecolor="k",
+                          markeredgewidth=0.4, label=_SOURCE_STYLE.get(s, {}).get("label")
+                          or _SOURCE_LABELS.get(s, s)) for s in sources]
+        fig.legend(handles=handles, loc="upper right", bbox_to_anchor=(0.99, 1.0 - 0.28 / height),
+                   ncol=len(handles), frameon=False)
+    return fig
+
+
+@_styled
+def root_figures(roots: pd.DataFrame, out_dir: Path | str, transition: str = "accelerating") -> list[Path]:
+    """Plot the stability roots in the complex plane, a panel per speed band.
+
+    The bands are the thesis's (:data:`ROOT_BANDS_KTS`): 0-30 and 30+ kt for
+    the accelerating transition (Figs. 37-38), 0-25, 25-90, 90-125 and 125+
+    kt for the nonaccelerating one (Figs. 39-42). Every root is drawn (the
+    thesis shows only the upper half plane; here the conjugates mirror each
+    other), coloured by speed on one colour scale shared by the panels (one
+    colour bar; each band gets an equal share of the colour map), with a
+    marker per source (JSBSim circles, closed form triangles, FGLinearization
+    squares). A band with no roots says so.
 
     Parameters
     ----------
@@ -344,113 +778,68 @@ def root_figures(roots: pd.DataFrame, out_dir: Path | str,
         ``im``); ``source`` is optional. Rows with non-finite values are
         skipped.
     out_dir : path-like
-        Folder for the PNG files; created if needed.
-    split_kts : sequence of float, optional
-        Speeds (kt) splitting the bands; a root at a split speed goes into
-        the upper band. The default ``(30.0,)`` gives 0-30 kt and 30+ kt, as
-        the thesis's Figs. 37-38 (accelerating transition);
-        ``(25, 90, 125)`` gives the bands of Figs. 39-42 (nonaccelerating).
+        Folder for the PNG file; created if needed.
+    transition : {"accelerating", "nonaccelerating"}, optional
+        Which transition the data are; sets the bands and captions.
 
     Returns
     -------
     list of pathlib.Path
-        ``roots_<lo>-<hi>kt.png`` per band and ``roots_<lo>kt_up.png`` for the
-        last, e.g. ``roots_0-30kt.png``, ``roots_30kt_up.png``.
+        ``[out_dir / "roots.png"]``.
 
     Raises
     ------
     ValueError
-        If a required column is missing (the message names it).
+        If a required column is missing (the message names it), or
+        ``transition`` is unknown.
     """
-    _require(roots, ROOT_REQUIRED, "roots")
-    out = _out(out_dir)
-    v = _numeric(roots["V_kts"])
-    re_ = _numeric(roots["re"])
-    im = _numeric(roots["im"])
-    src = (roots["source"].astype(str).to_numpy() if "source" in roots.columns
-           else np.full(len(roots), "roots", dtype=object))
-    ok = np.isfinite(v) & np.isfinite(re_) & np.isfinite(im)
-    vmin = float(np.min(v[ok])) if ok.any() else 0.0
-    present = list(dict.fromkeys(src[ok]))
-    sources = [s for s in _SOURCE_ORDER if s in present] + sorted(s for s in present if s not in _SOURCE_ORDER)
-    extra = iter(_EXTRA_MARKERS * 4)
-    markers = {s: _ROOT_MARKERS.get(s) or next(extra, "o") for s in sources}
-    bands = _bands(split_kts)
-    key = tuple(sorted({float(s) for s in split_kts if np.isfinite(s)}))
-    thesis = _ROOT_FIGURE_SETS.get(key)
-    paths = []
-    for i, (lo, hi) in enumerate(bands):
-        in_band = ok & (v >= lo) & (v < hi)
-        label, stem = _band_text(lo, hi, vmin)
-        fig, ax = plt.subplots(figsize=(6.8, 5.0))
-        if in_band.any():
-            vb = v[in_band]
-            norm = matplotlib.colors.Normalize(vmin=float(vb.min()),
-                                               vmax=float(vb.max()) if vb.max() > vb.min() else float(vb.min()) + 1.0)
-            mappable = None
-            for s in sources:
-                sel = in_band & (src == s)
-                if not sel.any():
-                    continue
-                mappable = ax.scatter(re_[sel], im[sel], c=v[sel], cmap="viridis", norm=norm,
-                                      marker=markers[s], s=36, edgecolors="k", linewidths=0.4,
-                                      label=_SOURCE_STYLE.get(s, {}).get("label", s))
-            cb = fig.colorbar(mappable, ax=ax)
-            cb.set_label(_V_LABEL)
-            ax.legend(loc="best", fontsize="small")
-        else:
-            _no_data(ax, f"no roots at {label}")
-        ax.axhline(0.0, color="0.5", linewidth=0.8)
-        ax.axvline(0.0, color="0.5", linewidth=0.8)
-        ax.set_xlabel("Real part (1/s)")
-        ax.set_ylabel("Imaginary part (rad/s)")
-        title = f"Stability roots, {label}"
-        if thesis is not None:
-            title += f"\n(cf. thesis Fig. {thesis[1][i]}, {thesis[0]})"
-        ax.set_title(title, fontsize="medium")
-        ax.grid(True, alpha=0.3)
-        _layout(fig)
-        paths.append(_save(fig, out / f"roots_{stem}.png"))
-    return paths
+    fig = _roots_figure(roots, transition)
+    return [_save(fig, _out(out_dir) / FILE_NAMES[-1])]
 
 
 # --------------------------------------------------------------------------- all
 
-def all_figures(timeseries: pd.DataFrame | None, derivatives: pd.DataFrame | None,
-                roots: pd.DataFrame | None, out_dir: Path | str) -> list[Path]:
-    """Write the performance, derivative and root figures of a transition.
+def transition_figures(timeseries: pd.DataFrame | None, derivatives: pd.DataFrame | None,
+                       roots: pd.DataFrame | None, out_dir: Path | str,
+                       transition: str = "accelerating") -> list[Path]:
+    """Write the five figures of a transition (:data:`FILE_NAMES`).
 
     Parameters
     ----------
     timeseries, derivatives, roots : pandas.DataFrame or None
-        The three tables (see :func:`performance_figures`,
-        :func:`derivative_figures`, :func:`root_figures`); ``None`` skips
-        that group of figures.
+        ``timeseries.csv``, ``derivatives.csv``, ``roots.csv`` (see
+        :func:`performance_figures`, :func:`derivative_figures`,
+        :func:`root_figures`); ``None`` skips that group of figures. An
+        empty table still gets its figures, with "no data" notes.
     out_dir : path-like
         Folder for the PNG files; created if needed.
+    transition : {"accelerating", "nonaccelerating"}, optional
+        Which transition the tables are; sets the captions and root bands.
 
     Returns
     -------
     list of pathlib.Path
-        The performance figures, then the derivative figures for each of
-        ``body_cg``, ``body_ac``, ``wind_ac`` present in ``derivatives``
-        (``body_ac`` and ``body_cg`` always, being the thesis's), then the
-        root figures with the default 30 kt split.
+        In this order: ``performance.png``, ``derivatives_body_ac.png``,
+        ``derivatives_body_cg.png``, ``derivatives_wind_ac.png``,
+        ``roots.png`` (less any group skipped).
 
     Raises
     ------
     ValueError
-        If a table lacks a required column (the message names it).
+        If ``transition`` is unknown or a table lacks a required column (the
+        message names it); both are checked before anything is drawn.
     """
+    _check_transition(transition)
+    for df, cols, what in ((timeseries, PERFORMANCE_REQUIRED, "timeseries"),
+                           (derivatives, DERIVATIVE_REQUIRED, "derivatives"),
+                           (roots, ROOT_REQUIRED, "roots")):
+        if df is not None:
+            _require(df, cols, what)
     paths: list[Path] = []
     if timeseries is not None:
-        paths += performance_figures(timeseries, out_dir)
+        paths += performance_figures(timeseries, out_dir, transition)
     if derivatives is not None:
-        _require(derivatives, DERIVATIVE_REQUIRED, "derivatives")
-        present = set(derivatives["axes"].astype(str))
-        for axes in ("body_cg", "body_ac", "wind_ac"):
-            if axes in present or axes in THESIS_FIGURES:
-                paths += derivative_figures(derivatives, out_dir, axes=axes)
+        paths += derivative_figures(derivatives, out_dir, transition)
     if roots is not None:
-        paths += root_figures(roots, out_dir)
+        paths += root_figures(roots, out_dir, transition)
     return paths
