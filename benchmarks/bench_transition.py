@@ -57,14 +57,11 @@ def breakdown() -> dict:
 
     out = {}
     t0 = time.perf_counter()
-    tr = T.fly_accelerating(fglin_above_kts=None, every_kts=1e9)
-    out["flight (JSBSim script, 120 Hz)"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
     tr = T.fly_accelerating(fglin_above_kts=None)
-    out["linearization, both pipelines (27 points)"] = time.perf_counter() - t0 - out["flight (JSBSim script, 120 Hz)"]
+    out["flight (120 Hz) and linearization, both pipelines"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    T.CrossCheck(tr.points, 30.0, background=False).attach()
-    out["FGLinearization cross-check (in the background in the script)"] = time.perf_counter() - t0
+    T.CrossCheck.of_points(tr.points, 30.0, background=False).attach(tr.points)
+    out["FGLinearization, serial (2 workers in the script)"] = time.perf_counter() - t0
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         derivs = pd.concat([derivative_table(tr.points), hawker_siddeley_table(tr.points)], ignore_index=True)
@@ -113,7 +110,7 @@ def main(argv=None) -> int:
     t = whole_script(args.repeat)
     print(f"python scripts/accel_transition.py: median {statistics.median(t):.2f} s over {args.repeat} runs "
           f"(min {min(t):.2f}, max {max(t):.2f}; target <= 2 s)")
-    print(f"  start and imports (fresh process)                    {imports_s(args.repeat):6.2f} s")
+    print(f"  {'start and imports, matplotlib included (fresh process)':<53}{imports_s(args.repeat):6.2f} s")
     for phase, seconds in breakdown().items():
         print(f"  {phase:<53}{seconds:6.2f} s")
     p = one_point(max(args.repeat, 5))

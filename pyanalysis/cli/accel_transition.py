@@ -109,18 +109,20 @@ def main(argv=None) -> int:
                  f"which needs at least {slowest:.3g} deg/s from this start angle")
     out = writable_folder(ap, "--out", args.out)
 
-    import pandas as pd
-
-    from ..fdm.transitions import TIMESERIES_UNITS, CrossCheck, Progress, fly_accelerating
-    from ..report.export import (HS_NOTE, ROOT_UNITS, UNITS, derivative_table, hawker_siddeley_table, root_table,
-                                 table1_markdown, write_csv)
+    from ..fdm.transitions import TIMESERIES_UNITS, Progress, fly_accelerating
 
     t0 = time.perf_counter()
     progress = Progress(PROG, enabled=not args.quiet)
-    tr = fly_accelerating(rate_dps=args.rate, nozzle0_deg=args.nozzle0, progress=progress, fglin_above_kts=None)
-    # JSBSim's own linearizer, the cross-check, is 25 times the cost of the rest: in the
-    # background while the tables and figures are made; its roots join roots.csv.
-    cross_check = CrossCheck(tr.points, above_kts=30.0)
+    # JSBSim's own linearizer, the cross-check, is 25 times the cost of the rest: it runs
+    # in the background while the tables and figures are made; its roots join roots.csv.
+    tr = fly_accelerating(rate_dps=args.rate, nozzle0_deg=args.nozzle0, progress=progress, fglin_above_kts=30.0,
+                          fglin_background=True)
+
+    import pandas as pd
+
+    from ..report.export import (HS_NOTE, ROOT_UNITS, UNITS, derivative_table, hawker_siddeley_table, root_table,
+                                 table1_markdown, write_csv)
+
     derivs = pd.concat([derivative_table(tr.points), hawker_siddeley_table(tr.points)], ignore_index=True)
     write_csv(tr.timeseries, out / "timeseries.csv", TIMESERIES_UNITS, "P.1127 accelerating transition in JSBSim")
     write_csv(derivs, out / "derivatives.csv", UNITS, "P.1127 accelerating transition: derivatives",
@@ -131,7 +133,7 @@ def main(argv=None) -> int:
         from ..report.plots import transition_figures
         transition_figures(tr.timeseries, derivs, None, out / "figures", transition="accelerating")
     progress("FGLinearization cross-check")
-    cross_check.attach()
+    tr.cross_check.attach(tr.points)
     roots = root_table(tr.points)
     write_csv(roots, out / "roots.csv", ROOT_UNITS, "P.1127 accelerating transition: roots about the CG")
     if not args.no_figures:

@@ -25,7 +25,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 from ..errors import ModelError, TrimError
 from ..model import (AircraftData, FlightState, aircraft_data, apply_state, jsbsim_root, load_fdm, neutral_stick_in,
@@ -150,11 +149,15 @@ class Transition:
     timeseries : pandas.DataFrame
         Columns of :data:`TIMESERIES` (units :data:`TIMESERIES_UNITS`).
     points : list of SamplePoint
+    cross_check : CrossCheck or None
+        The FGLinearization cross-check running in the background, if asked for;
+        ``cross_check.attach(points)`` collects it.
     """
 
     name: str
-    timeseries: pd.DataFrame
+    timeseries: "pd.DataFrame"
     points: list = field(default_factory=list)
+    cross_check: "CrossCheck | None" = None
 
 
 def _snapshot(fdm) -> dict:
@@ -202,21 +205,18 @@ class CrossCheck:
 
     Parameters
     ----------
-    points : list of SamplePoint
-    above_kts : float
-        Cross-check the points faster than this [kt] (FGLinearization is singular
-        at V = 0 and its alpha is meaningless near it).
+    states : dict
+        point id -> FlightState, the points to cross-check.
     root : path, optional
         JSBSim root; default the model shipped in the package.
     background : bool
-        Run in a forked process if the platform has ``fork`` and more than one core.
+        Run in forked processes if the platform has ``fork`` and more than one core.
     """
 
-    def __init__(self, points: list, above_kts: float = 30.0, root: Path | str | None = None,
-                 background: bool = True):
+    def __init__(self, states: dict, root: Path | str | None = None, background: bool = True):
         import multiprocessing as mp
-        self.points = [p for p in points if p.V_kts > above_kts]
-        states = [p.state for p in self.points]
+        self.ids = list(states)
+        states = [states[i] for i in self.ids]
         self._pool = None
         cores = os.cpu_count() or 1
         if background and "fork" in mp.get_all_start_methods() and cores > 1 and states:
@@ -229,8 +229,28 @@ class CrossCheck:
         else:
             self._eig = fglinearization_eigenvalues(states, root) if states else []
 
-    def attach(self) -> list:
-        """Wait for the cross-check and put its eigenvalues on the points (``fglin``)."""
+    @classmethod
+    def of_points(cls, points: list, above_kts: float = 30.0, **kw) -> "CrossCheck":
+        """The cross-check of the points faster than ``above_kts`` [kt] (FGLinearization is
+        singular at V = 0 and its alpha is meaningless near it).
+
+        Parameters
+        ----------
+        points : list of SamplePoint
+        above_kts : float
+        **kw
+            ``root``, ``background`` as for the class.
+        """
+        return cls({p.point_id: p.state for p in points if p.V_kts > above_kts}, **kw)
+
+    def attach(self, points: list) -> list:
+        """Wait for the cross-check and put its eigenvalues on the points (``fglin``).
+
+        Parameters
+        ----------
+        points : list of SamplePoint
+            The transition's points; those cross-checked get ``fglin``.
+        """
         if self._pool is not None:
             try:
                 parts = [f.result() for f in self._futures]
@@ -239,9 +259,11 @@ class CrossCheck:
                 self._pool = None
             n = len(parts)
             self._eig = [parts[i % n][i // n] for i in range(sum(len(p) for p in parts))]
-        for p, eig in zip(self.points, self._eig):
-            p.fglin = eig
-        return self.points
+        by_id = dict(zip(self.ids, self._eig))
+        for p in points:
+            if p.point_id in by_id:
+                p.fglin = by_id[p.point_id]
+        return points
 
 
 def _linearize_point(fdm, d: AircraftData, state: FlightState, point_id: int, target_kts: float,
@@ -307,8 +329,8 @@ def minimum_rate_dps(theta_deg: float = 6.0, nozzle0_deg: float | None = None) -
 
 def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct: float = 95.0,
                      theta_deg: float = 6.0, nozzle0_deg: float | None = None, every_kts: float = 10.0,
-                     fglin_above_kts: float = 30.0, progress: Progress | None = None,
-                     root: Path | str | None = None) -> Transition:
+                     fglin_above_kts: float | None = 30.0, fglin_background: bool = False,
+                     progress: Progress | None = None, root: Path | str | None = None) -> Transition:
     """Fly the accelerating transition in JSBSim (``scripts/accel_transition.xml``).
 
     Parameters
@@ -328,7 +350,10 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
         that the transition reaches.
     fglin_above_kts : float or None
         Take JSBSim's FGLinearization as a cross-check above this speed [kt]; None
-        leaves it out (see :class:`CrossCheck` to run it in the background).
+        leaves it out.
+    fglin_background : bool
+        Start the cross-check in the background (:class:`CrossCheck`) as soon as the
+        flight is flown, and return it pending as ``Transition.cross_check``.
     progress : Progress, optional
         Where to report progress.
     root : path, optional
@@ -380,16 +405,22 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
         fdm.run_ic()
         rows, states = _fly(fdm, every_kts, progress)
         fdm = None  # closes JSBSim's output file before the scratch folder goes
-    ts = pd.DataFrame(rows)
+    def checked(state):
+        return fglin_above_kts is not None and state.V_fps / KTS_TO_FPS > fglin_above_kts
+
+    # JSBSim's own linearizer, 25 times the cost of the rest, starts first.
+    cross_check = CrossCheck({i: s for i, (_, s) in enumerate(states) if checked(s)}, root) \
+        if fglin_background else None
+    import pandas as pd
 
     lin = load_fdm(root)
     d = aircraft_data(lin)
-    tr = Transition("accelerating", ts)
+    tr = Transition("accelerating", pd.DataFrame(rows), cross_check=cross_check)
     for i, (target_kts, state) in enumerate(states):
         if progress:
             progress(f"linearizing {i + 1}/{len(states)} at {target_kts:.0f} kt")
-        tr.points.append(_linearize_point(lin, d, state, i, target_kts, fglin=fglin_above_kts is not None
-                                          and state.V_fps / KTS_TO_FPS > fglin_above_kts))
+        tr.points.append(_linearize_point(lin, d, state, i, target_kts,
+                                          fglin=checked(state) and not fglin_background))
     return tr
 
 
@@ -460,6 +491,8 @@ def fly_steady(dV_fps: float = 10.0, alpha_deg: float = 6.0, h_ft: float = 500.0
         raise ModelError(f"speed step must be within {lo:g} to {hi:g} ft/s, got {dV_fps:g} ft/s")
     fdm = load_fdm(root)
     d = aircraft_data(fdm)
+    import pandas as pd
+
     tr = Transition("nonaccelerating", pd.DataFrame())
     guess = dict(rpm_pct=90.0, nozzle_deg=hover_nozzle_deg(alpha_deg), stick_in=neutral_stick_in())
     rows, nozzles, speeds = [], [], []

@@ -9,23 +9,28 @@ its header says how). It is the held-out test of the model: never a fit target.
 
 from __future__ import annotations
 
+import csv
 from functools import lru_cache
 from importlib import resources
-
-import pandas as pd
 
 __all__ = ["load_table1", "table1_speeds_kts", "TABLE1_FILE"]
 
 TABLE1_FILE = "table1_hawker_siddeley.csv"
 
 
+def _open():
+    return resources.files("pyanalysis.thesis").joinpath("data", TABLE1_FILE).open()
+
+
 @lru_cache(maxsize=1)
-def _table() -> pd.DataFrame:
-    with resources.files("pyanalysis.thesis").joinpath("data", TABLE1_FILE).open() as f:
+def _table():
+    import pandas as pd  # imported here: a flight that needs only the speeds need not pay for it
+
+    with _open() as f:
         return pd.read_csv(f, comment="#")
 
 
-def load_table1() -> pd.DataFrame:
+def load_table1():
     """Table I as transcribed.
 
     Returns
@@ -41,4 +46,6 @@ def load_table1() -> pd.DataFrame:
 
 def table1_speeds_kts() -> tuple[float, ...]:
     """The airspeeds [kt] of Table I's rows (50, 75, ... 200)."""
-    return tuple(float(v) for v in _table().V_kts)
+    with _open() as f:
+        rows = csv.DictReader(line for line in f if not line.startswith("#"))
+        return tuple(float(r["V_kts"]) for r in rows)
