@@ -28,6 +28,7 @@
  <property value="0.0">propulsion/pegasus/engine-offset-deg</property>
  <property value="315.0">propulsion/pegasus/airflow-zero-thrust-lbs_sec</property>
  <property value="370.0">propulsion/pegasus/airflow-ref-static-lbs_sec</property>
+ <property value="0.0">propulsion/pegasus/airflow-speed-slope-lbs_sec_fps</property>
  <property value="200.0">propulsion/pegasus/intake-force-hover-lbf</property>
  <property value="90.0">propulsion/pegasus/intake-force-hover-nozzle-deg</property>
  <property value="32.174">propulsion/pegasus/g0-ft_sec2</property>
@@ -144,9 +145,19 @@
   </fcs_function>
 
   <fcs_function name="propulsion/pegasus/airflow-lbs_sec">
-   <description>Intake air flow W_a, lbf/s: 315 + (370 - 315) T/T.95(V=0) (Appendix C, statement 600, through Appendix B's WA = 370)</description>
+   <description>Intake air flow W_a, lbf/s: 315 + (370 - 315) T/T.95(V=0) (Appendix C, statement 600, through Appendix B's WA = 370), plus C6 (V - 100 ft/s) above 100 ft/s (Appendix B's WA = 370 + C6 (V - 100); C6 is lost, 0 in the independent data set: the thrust law alone sets the speed dependence)</description>
    <function>
     <sum>
+     <product>
+      <property>propulsion/pegasus/airflow-speed-slope-lbs_sec_fps</property>
+      <max>
+       <value>0.0</value>
+       <difference>
+        <property>velocities/vt-fps</property>
+        <value>100.0</value>
+       </difference>
+      </max>
+     </product>
      <property>propulsion/pegasus/airflow-zero-thrust-lbs_sec</property>
      <product>
       <difference>

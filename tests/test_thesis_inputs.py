@@ -766,6 +766,8 @@ page("RPM-max-100pct", ("<clipto><max> of propulsion/pegasus/rpm-pct [%]",
 thesis("W_a-static-95pct", prop("propulsion/pegasus/airflow-ref-static-lbs_sec"), "370", 1973, "WA=370.", "lbf/s")
 thesis("W_a-zero-thrust", prop("propulsion/pegasus/airflow-zero-thrust-lbs_sec"), "315", 2425,
        "600 WA=315.+(T1*(1.+K))*C60", "lbf/s")
+page("C6-beyond-thrust-law", prop("propulsion/pegasus/airflow-speed-slope-lbs_sec_fps"),
+     "C6 beyond the thrust law (`propulsion/pegasus/airflow-speed-slope-lbs_sec_fps`)", unit="(lbf/s)/(ft/s)")
 thesis("F_I-hover", prop("propulsion/pegasus/intake-force-hover-lbf"), "200", 418, "about 200 lbf (Ref 2:7)", "lbf")
 thesis("F_I-nozzle-90deg-1.57rad", prop("propulsion/pegasus/intake-force-hover-nozzle-deg", math.pi / 180.0),
        "1.57", 1966, "FI=(DELJ/1.57)*FIO", "rad", note="XML deg, converted")

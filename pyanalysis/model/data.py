@@ -112,6 +112,7 @@ _CONSTANTS = (
     "propulsion/pegasus/engine-offset-deg",
     "propulsion/pegasus/airflow-zero-thrust-lbs_sec",
     "propulsion/pegasus/airflow-ref-static-lbs_sec",
+    "propulsion/pegasus/airflow-speed-slope-lbs_sec_fps",
     "propulsion/pegasus/intake-force-hover-lbf",
     "propulsion/pegasus/intake-force-hover-nozzle-deg",
     "propulsion/pegasus/g0-ft_sec2",

@@ -312,5 +312,6 @@ def pegasus(V: float, rpm_pct: float, d: AircraftData) -> tuple[float, float, fl
             * (T1s + T2s) / p("propulsion/pegasus/rpm-span-zero-thrust"))
     s = T / (T1_95 + T2_95)
     W0 = p("propulsion/pegasus/airflow-zero-thrust-lbs_sec")
-    W_a = W0 + (p("propulsion/pegasus/airflow-ref-static-lbs_sec") - W0) * T / (T1s + T2s)
+    W_a = W0 + (p("propulsion/pegasus/airflow-ref-static-lbs_sec") - W0) * T / (T1s + T2s) \
+        + p("propulsion/pegasus/airflow-speed-slope-lbs_sec_fps") * max(0.0, V - 100.0)
     return s * T1_95, s * T2_95, W_a
