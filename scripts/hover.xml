@@ -3,7 +3,7 @@
  <description>
   The P.1127 hovers at 500 ft, attitude 6 deg, flaps 50, with the attitude
   hold on, for 30 s. The engine speed, nozzle angle and stick are the hover
-  trim of the model (python -c "from pyanalysis.trim import hover_trim" ...;
+  trim of the model (python scripts/hover.py prints it;
   tests/test_hover.py checks that they still trim it).
   Run: jsbsim --root . --script scripts/hover.xml
  </description>

@@ -49,6 +49,12 @@ STORED_COPY_TESTS = (
      "tests/test_table1.py: docs/validation.md against scripts/validate_table1.py's output"),
     ("test_readme_table1_is_current",
      "tests/test_fdm_transitions.py: README.md's Table I block against pyanalysis' table1_markdown"),
+    ("test_reconstruction_page_is_current",
+     "tests/test_identification.py: docs/reconstruction.md against its generator"),
+    ("test_readme_reconstruction_block_is_current",
+     "tests/test_identification.py: README.md's reconstruction block against its generator"),
+    ("test_stored_fit_is_current",
+     "tests/test_identification.py: the stored reconstruction's recorded cost against the model's"),
 )
 PIN_TEST_FILE = "tests/test_thesis_inputs.py"
 

@@ -27,7 +27,7 @@ from ..thesis.table1 import load_table1
 from ..thesis.transitions import accelerating, isa_density, moment_trim_stick
 
 __all__ = ["load_table1", "closed_form_at_table1", "ESTIMATES", "sensitivity", "report",
-           "TARGET", "COMPARED", "xu_breakdown", "section_vi_roots", "mw_cg_near"]
+           "TARGET", "COMPARED", "xu_breakdown", "section_vi_roots", "section_vi_rows", "mw_cg_near"]
 
 COMPARED = ("Xu", "Xw", "Zu", "Zw", "Mu", "Mw")
 """Derivatives Table I gives in body axes at the a.c.; M_q is given in wind axes, equal to body M_q."""
@@ -261,8 +261,23 @@ def section_vi_roots(d: AircraftData) -> str:
     ----------
     d : AircraftData
     """
+    lines = ["| where | thesis (Sec. VI) | this model (thesis programs on its data) |", "|---|---|---|"]
+    lines += [f"| {a} | {b} | {c} |" for a, b, c in section_vi_rows(d)]
+    return "\n".join(lines)
+
+
+def section_vi_rows(d: AircraftData, transitions=("accelerating", "nonaccelerating")) -> list:
+    """The rows of :func:`section_vi_roots`: (where, the thesis's statement, this model's).
+
+    Parameters
+    ----------
+    d : AircraftData
+    transitions : sequence of str
+        Which transitions' rows (``accelerating``, ``nonaccelerating``).
+    """
     from ..thesis.transitions import nonaccelerating
-    acc, non = accelerating(d), nonaccelerating(d)
+    acc = accelerating(d) if "accelerating" in transitions else None
+    non = nonaccelerating(d) if "nonaccelerating" in transitions else None
 
     def worst(points, lo, hi):
         w = _worst(points, lo, hi)
@@ -284,24 +299,32 @@ def section_vi_roots(d: AircraftData) -> str:
                     f"phugoid {ph.period_s:.0f} s, half {ph.t_half_s:.0f} s")
         return ", ".join(x.label for x in points[-1].modes)
 
-    hover = {m.label: m for m in acc[0].modes}
-    rows = [
-        ("accelerating, hover", "unstable real 6.5 s to double; unstable oscillatory 8 s",
-         f"unstable real {hover['unstable real'].t_double_s:.1f} s; unstable oscillatory "
-         f"{hover['unstable oscillatory'].t_double_s:.1f} s"),
-        ("accelerating, 0-30 kt", "unstable real root growing to 1.65 s at 30 kt", worst(acc, 0.5, 31.0)),
-        ("accelerating, 60-135 kt", "increasingly unstable to 110 kt: 2.5 s to double, period 21.8 s",
-         worst(acc, 60.0, 135.0)),
-        ("accelerating, stable from", "about 135 kt", stable_from(acc)),
-        ("accelerating, end", "short period about 2 s, half 0.7 s; phugoid about 55 s, half 23 s", end(acc)),
-        ("nonaccelerating, 0-25 kt", "increasingly unstable to 25 kt: 2.5 s to double", worst(non, 0.5, 26.0)),
-        ("nonaccelerating, 90-125 kt", "most unstable: about 1.5 s to double at 125 kt", worst(non, 90.0, 126.0)),
-        ("nonaccelerating, stable from", "about 160 kt", stable_from(non)),
-        ("nonaccelerating, end", "as the accelerating transition's end", end(non)),
-    ]
-    lines = ["| where | thesis (Sec. VI) | this model (thesis programs on its data) |", "|---|---|---|"]
-    lines += [f"| {a} | {b} | {c} |" for a, b, c in rows]
-    return "\n".join(lines)
+    rows = []
+    if acc is not None:
+        hover = {m.label: m for m in acc[0].modes}
+
+        def t2(label):
+            return f"{hover[label].t_double_s:.1f} s" if label in hover else "none"
+
+        rows += [
+            ("accelerating, hover", "unstable real 6.5 s to double; unstable oscillatory 8 s",
+             f"unstable real {t2('unstable real')}; unstable oscillatory {t2('unstable oscillatory')}"),
+            ("accelerating, 0-30 kt", "unstable real root growing to 1.65 s at 30 kt", worst(acc, 0.5, 31.0)),
+            ("accelerating, 60-135 kt", "increasingly unstable to 110 kt: 2.5 s to double, period 21.8 s",
+             worst(acc, 60.0, 135.0)),
+            ("accelerating, stable from", "about 135 kt", stable_from(acc)),
+            ("accelerating, end", "short period about 2 s, half 0.7 s; phugoid about 55 s, half 23 s",
+             end(acc)),
+        ]
+    if non is not None:
+        rows += [
+            ("nonaccelerating, 0-25 kt", "increasingly unstable to 25 kt: 2.5 s to double", worst(non, 0.5, 26.0)),
+            ("nonaccelerating, 90-125 kt", "most unstable: about 1.5 s to double at 125 kt",
+             worst(non, 90.0, 126.0)),
+            ("nonaccelerating, stable from", "about 160 kt", stable_from(non)),
+            ("nonaccelerating, end", "as the accelerating transition's end", end(non)),
+        ]
+    return rows
 
 
 def mw_cg_near(d: AircraftData, V_kts: float = 110.0, cg_mac: float | None = None) -> float:

@@ -36,7 +36,8 @@ from ..units import G_FPS2, KTS_TO_FPS
 from .closed_form import derivatives_from_model
 from .forces import evaluate
 
-__all__ = ["TransitionPoint", "accelerating", "nonaccelerating", "isa_density", "moment_trim_stick"]
+__all__ = ["TransitionPoint", "accelerating", "nonaccelerating", "isa_density", "isa_speed_of_sound_fps",
+           "moment_trim_stick"]
 
 
 def isa_density(h_ft: float) -> float:
@@ -49,6 +50,18 @@ def isa_density(h_ft: float) -> float:
     """
     T = 518.67 - 0.00356616 * h_ft
     return 0.0023769 * (T / 518.67) ** 4.2559
+
+
+def isa_speed_of_sound_fps(h_ft: float) -> float:
+    """ISA speed of sound [ft/s] at geopotential altitude ``h_ft`` [ft] (troposphere).
+
+    Parameters
+    ----------
+    h_ft : float
+        Geopotential altitude [ft], below 36,089 ft.
+    """
+    T_R = 518.67 - 0.00356616 * h_ft
+    return (1.4 * 1716.49 * T_R) ** 0.5
 
 
 @dataclass

@@ -1,0 +1,94 @@
+"""``reconstruct.py``: identify the lost inputs from the thesis's accelerating transition.
+
+Fits the free parameters of :mod:`pyanalysis.identification.parameters` to the
+targets of :mod:`pyanalysis.identification.targets` through the Appendix B
+port, under both readings of the end of the transition (docs/errata.md E31),
+stores the fit in the package (``identification/data/reconstructed.json``) and
+writes docs/reconstruction.md and its figure. ``--page-only`` rewrites the page
+from the stored fit.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from . import OneLineParser, run, writable_folder
+
+PROG = "reconstruct.py"
+
+
+def main(argv=None, default_docs: Path = Path("docs")) -> int:
+    """Run the command; returns the exit code.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments (default ``sys.argv[1:]``).
+    default_docs : Path
+        The docs folder written without ``--docs``.
+    """
+    ap = OneLineParser(prog=PROG, description="Reconstruct the thesis's lost data card from its reported "
+                                              "accelerating transition, and write docs/reconstruction.md.")
+    ap.add_argument("--docs", type=Path, default=default_docs, help=f"docs folder ({default_docs})")
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3], help="seeds of the global search (1 2 3)")
+    ap.add_argument("--popsize", type=int, default=6, help="population per parameter (6)")
+    ap.add_argument("--maxiter", type=int, default=25, help="generations (25)")
+    ap.add_argument("--workers", type=int, default=2, help="processes for the global search (2)")
+    ap.add_argument("--page-only", action="store_true", help="rewrite the page from the stored fit")
+    args = ap.parse_args(argv)
+    for name in ("popsize", "maxiter", "workers"):
+        if getattr(args, name) < 1:
+            ap.error(f"--{name} must be at least 1, got {getattr(args, name)}")
+    docs = writable_folder(ap, "--docs", args.docs)
+
+    from ..identification.fit import Problem, fit
+    from ..model import aircraft_data, load_fdm
+    from ..report.reconstruction_page import load_fit, page, save_fit, slices_figure
+
+    d = aircraft_data(load_fdm())
+    if not args.page_only:
+        settings = {"seeds": args.seeds, "popsize": args.popsize, "maxiter": args.maxiter}
+        results = {}
+        for reading in ("fortran", "nozzles_zero"):
+            t0 = time.perf_counter()
+            results[reading] = r = fit(Problem(d, end=reading), seeds=args.seeds, popsize=args.popsize,
+                                       maxiter=args.maxiter, workers=args.workers)
+            print(f"{reading}: cost {r.independent_cost:.4g} -> {r.cost:.4g} "
+                  f"(seeds {', '.join(f'{c:.6g}' for c in r.costs)}), {r.evaluations} evaluations, "
+                  f"{time.perf_counter() - t0:.0f} s")
+        # The targets' local information pins some parameters only jointly: refit with the
+        # individually pinned ones free and the rest at their independent values, to show
+        # what the others carry.
+        from ..identification.fit import identifiability
+        from ..identification.parameters import PARAMETERS
+        main_fit = results["fortran"]
+        ident = identifiability(main_fit.problem, main_fit.x)
+        pinned = tuple(p.name for p, f in zip(PARAMETERS, ident["pinned"]) if f)
+        t0 = time.perf_counter()
+        restricted = fit(Problem(d, end="fortran", free=pinned), seeds=args.seeds[:1], popsize=args.popsize,
+                         maxiter=args.maxiter, workers=args.workers)
+        print(f"pinned only ({', '.join(pinned)}): cost {restricted.cost:.4g}, {time.perf_counter() - t0:.0f} s")
+        settings["pinned_only"] = {"free": list(pinned), "x": [float(v) for v in restricted.x],
+                                   "cost": float(restricted.cost)}
+        print(f"wrote {save_fit(results, settings)}")
+    stored = load_fit()
+    import numpy as np
+    slices_figure(Problem(d), np.array(stored["readings"]["fortran"]["x"]),
+                  docs / "figures" / "reconstruction_slices.png")
+    (docs / "reconstruction.md").write_text(page(d, stored))
+    readme = docs.parent / "README.md"
+    if readme.is_file() and "<!-- reconstruction:begin -->" in readme.read_text():
+        from ..report.reconstruction_page import readme_block
+        head, rest = readme.read_text().split("<!-- reconstruction:begin -->\n", 1)
+        tail = rest.split("<!-- reconstruction:end -->", 1)[1]
+        readme.write_text(f"{head}<!-- reconstruction:begin -->\n{readme_block(d, stored)}\n"
+                          f"<!-- reconstruction:end -->{tail}")
+        print(f"updated {readme}")
+    print(f"wrote {docs / 'reconstruction.md'} and {docs / 'figures' / 'reconstruction_slices.png'}")
+    return 0
+
+
+def cli() -> int:
+    """Console entry point."""
+    return run(main, PROG)

@@ -1,0 +1,312 @@
+"""The reconstruction as bounded weighted least squares, and what the targets can tell.
+
+Residual i is (the port's quantity - the thesis's number) / the target's
+tolerance (:mod:`~pyanalysis.identification.targets`), so a residual of 1 is a
+miss of one tolerance. The objective is not smooth (1 s Euler steps, table
+breakpoints, roots that change from real to oscillatory), so a seeded global
+stage (``scipy.optimize.differential_evolution``) comes first, from several
+seeds, and bounded least squares (``scipy.optimize.least_squares``) polishes
+each optimum. Identifiability at the optimum: the singular values of the
+weighted Jacobian, the parameter correlations and 1-sigma intervals from
+(J^T J)^-1 (the residuals are in tolerance units, so sigma = 1), and slices of
+the cost across each parameter's bounds.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..model import AircraftData
+from ..thesis.transitions import accelerating
+from .parameters import PARAMETERS, apply, from_unit, independent_values, to_unit
+from .targets import TARGETS, evaluate_targets
+
+__all__ = ["MISSING_PENALTY", "Problem", "FitResult", "fit", "identifiability", "cost_slices", "bound_conflicts"]
+
+MISSING_PENALTY = 30.0
+"""The residual [tolerances] of a target the port does not have at all (no unstable
+oscillation near 110 kt, say): larger than any miss a nearby set produces, so the
+search is pushed back to where the thing exists, but finite, so it can get there."""
+
+
+@dataclass
+class Problem:
+    """The reconstruction's objective.
+
+    Parameters
+    ----------
+    d : AircraftData
+        The independent data set.
+    end : {"fortran", "nozzles_zero"}
+        The reading of "the completion of the transition" (targets module).
+    free : sequence of str, optional
+        Names of :data:`PARAMETERS` to free; the others keep their independent
+        values. Default all.
+    values : sequence of float, optional
+        The targets' values, default the thesis's (:data:`TARGETS`); other values
+        serve a synthetic round trip (targets made from a known data set).
+    """
+
+    d: AircraftData
+    end: str = "fortran"
+    free: tuple = field(default_factory=lambda: tuple(p.name for p in PARAMETERS))
+    values: tuple | None = None
+
+    def __post_init__(self):
+        names = [p.name for p in PARAMETERS]
+        unknown = [n for n in self.free if n not in names]
+        if unknown:
+            raise ValueError(f"unknown parameters {unknown}; choose from {names}")
+        self.free = tuple(self.free)
+        self._index = [names.index(n) for n in self.free]
+        self.x0 = independent_values(self.d)
+
+    def full(self, z) -> np.ndarray:
+        """All parameter values [their units] from the free ones in [0, 1].
+
+        Parameters
+        ----------
+        z : array_like
+            The free parameters, each in [0, 1] over its bounds.
+        """
+        u = to_unit(self.x0)
+        u[self._index] = z
+        return from_unit(u)
+
+    def z0(self) -> np.ndarray:
+        """The independent data set's free parameters in [0, 1] (clipped to the bounds)."""
+        return np.clip(to_unit(self.x0)[self._index], 0.0, 1.0)
+
+    def quantities(self, z) -> np.ndarray:
+        """The targets' quantities from the Appendix B port with the free parameters ``z``.
+
+        Parameters
+        ----------
+        z : array_like
+            Free parameters in [0, 1].
+        """
+        return evaluate_targets(accelerating(apply(self.d, self.full(z))), self.end)
+
+    def residuals(self, z) -> np.ndarray:
+        """(quantity - target) / tolerance, :data:`MISSING_PENALTY` where the port lacks it.
+
+        Parameters
+        ----------
+        z : array_like
+            Free parameters in [0, 1].
+        """
+        q = self.quantities(z)
+        values = [t.value for t in TARGETS] if self.values is None else self.values
+        r = np.array([(v - value) / t.tolerance for v, value, t in zip(q, values, TARGETS)])
+        return np.where(np.isfinite(r), r, MISSING_PENALTY)
+
+    def cost(self, z) -> float:
+        """Half the sum of squared residuals.
+
+        Parameters
+        ----------
+        z : array_like
+            Free parameters in [0, 1].
+        """
+        r = self.residuals(z)
+        return 0.5 * float(r @ r)
+
+
+@dataclass
+class FitResult:
+    """A reconstruction: the optimum of each seed, the best, and its residuals.
+
+    Attributes
+    ----------
+    problem : Problem
+    seeds : list of int
+    optima : list of numpy.ndarray
+        Each seed's polished optimum, all parameters in their units.
+    costs : list of float
+    x : numpy.ndarray
+        The best optimum, all parameters in their units.
+    cost : float
+    residuals : numpy.ndarray
+        In tolerance units, :data:`~pyanalysis.identification.targets.TARGETS` order.
+    quantities : numpy.ndarray
+    independent_cost : float
+        The cost of the independent data set.
+    evaluations : int
+    """
+
+    problem: Problem
+    seeds: list
+    optima: list
+    costs: list
+    x: np.ndarray
+    cost: float
+    residuals: np.ndarray
+    quantities: np.ndarray
+    independent_cost: float
+    evaluations: int
+
+
+def fit(problem: Problem, seeds=(1, 2, 3), popsize: int = 6, maxiter: int = 25, workers: int = 1,
+        polish: bool = True) -> FitResult:
+    """Reconstruct the free parameters: seeded differential evolution, then least squares.
+
+    Parameters
+    ----------
+    problem : Problem
+    seeds : sequence of int
+        One global search per seed (deterministic for a seed).
+    popsize, maxiter : int
+        ``differential_evolution``'s population multiplier and generations.
+    workers : int
+        Processes for the global stage (``differential_evolution``'s ``workers``).
+    polish : bool
+        Polish each optimum by ``least_squares`` (bounded, trust region reflective,
+        finite-difference steps of 1e-2 of the bounds to step over the Euler steps'
+        and the tables' corners).
+
+    Returns
+    -------
+    FitResult
+    """
+    from scipy.optimize import differential_evolution, least_squares
+
+    n = len(problem.free)
+    optima, costs, evaluations = [], [], 0
+    for seed in seeds:
+        de = differential_evolution(problem.cost, [(0.0, 1.0)] * n, seed=seed, popsize=popsize, maxiter=maxiter,
+                                    tol=1e-8, polish=False, init="sobol", workers=workers,
+                                    updating="deferred" if workers != 1 else "immediate")
+        z, evaluations = de.x, evaluations + de.nfev
+        if polish:
+            ls = least_squares(problem.residuals, z, bounds=(0.0, 1.0), diff_step=1e-2, method="trf",
+                               x_scale=1.0, max_nfev=40 * n)
+            evaluations += ls.nfev
+            if problem.cost(ls.x) < problem.cost(z):
+                z = ls.x
+        optima.append(problem.full(z))
+        costs.append(problem.cost(z))
+    best = int(np.argmin(costs))
+    zb = to_unit(optima[best])[problem._index]
+    return FitResult(problem=problem, seeds=list(seeds), optima=optima, costs=costs, x=optima[best],
+                     cost=costs[best], residuals=problem.residuals(zb), quantities=problem.quantities(zb),
+                     independent_cost=problem.cost(problem.z0()), evaluations=evaluations)
+
+
+def identifiability(problem: Problem, x, step: float = 0.02) -> dict:
+    """What the targets pin at ``x``: the weighted Jacobian's singular values, the
+    correlations and 1-sigma intervals of the free parameters.
+
+    Parameters
+    ----------
+    problem : Problem
+    x : array_like
+        All parameters, in their units (e.g. :attr:`FitResult.x`).
+    step : float
+        Central-difference step, as a fraction of each parameter's bounds (wide
+        enough to step over the port's 1 s Euler steps).
+
+    Returns
+    -------
+    dict
+        ``jacobian`` (targets x free parameters, tolerance units per unit of each
+        parameter), ``singular_values`` (of the Jacobian in [0, 1]-scaled parameters),
+        ``sigma`` (1-sigma [parameter units], inf where the information matrix is
+        singular), ``correlation`` (matrix), ``pinned`` (sigma below a quarter of the
+        bound width).
+    """
+    x = np.asarray(x, dtype=float)
+    z = to_unit(x)[problem._index]
+    lo = np.array([PARAMETERS[i].lower for i in problem._index])
+    hi = np.array([PARAMETERS[i].upper for i in problem._index])
+    cols = []
+    for k in range(len(z)):
+        up, dn = z.copy(), z.copy()
+        up[k] = min(1.0, z[k] + step)
+        dn[k] = max(0.0, z[k] - step)
+        cols.append((problem.residuals(up) - problem.residuals(dn)) / (up[k] - dn[k]))
+    Jz = np.column_stack(cols)              # per unit of the [0, 1] scale
+    J = Jz / (hi - lo)                      # per unit of each parameter
+    sv = np.linalg.svd(Jz, compute_uv=False)
+    info = J.T @ J
+    try:
+        cov = np.linalg.inv(info)
+        sigma = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+        corr = cov / np.outer(sigma, sigma)
+    except np.linalg.LinAlgError:
+        sigma = np.full(len(z), math.inf)
+        corr = np.full((len(z), len(z)), math.nan)
+    return {"jacobian": J, "singular_values": sv, "sigma": sigma, "correlation": corr,
+            "pinned": sigma < 0.25 * (hi - lo)}
+
+
+def cost_slices(problem: Problem, x, n: int = 9) -> dict:
+    """The cost across each free parameter's bounds, the others held at ``x``.
+
+    Slices, not profiles: the other parameters are not re-optimized at each point
+    (a profile would cost a fit per point).
+
+    Parameters
+    ----------
+    problem : Problem
+    x : array_like
+        All parameters, in their units.
+    n : int
+        Points across each parameter's bounds.
+
+    Returns
+    -------
+    dict
+        name -> (values [parameter units], costs).
+    """
+    z = to_unit(np.asarray(x, dtype=float))[problem._index]
+    out = {}
+    for k, name in enumerate(problem.free):
+        grid = np.linspace(0.0, 1.0, n)
+        costs = []
+        for g in grid:
+            zz = z.copy()
+            zz[k] = g
+            costs.append(problem.cost(zz))
+        p = PARAMETERS[problem._index[k]]
+        out[name] = (p.lower + grid * (p.upper - p.lower), np.array(costs))
+    return out
+
+
+def bound_conflicts(problem: Problem, x, ident: dict | None = None, top: int = 3) -> dict:
+    """For each free parameter at a bound, the targets that pull it past the bound.
+
+    A target pulls a parameter outward when its residual would shrink if the parameter
+    went past the bound: r_i J_ik s < 0, with s = +1 at the upper bound, -1 at the
+    lower (J from :func:`identifiability`).
+
+    Parameters
+    ----------
+    problem : Problem
+    x : array_like
+        All parameters, in their units.
+    ident : dict, optional
+        :func:`identifiability` at ``x`` (computed if not given).
+    top : int
+        How many targets to name per parameter, the strongest pull first.
+
+    Returns
+    -------
+    dict
+        parameter name -> ("lower" or "upper", [target names]).
+    """
+    x = np.asarray(x, dtype=float)
+    ident = identifiability(problem, x) if ident is None else ident
+    z = to_unit(x)[problem._index]
+    r = problem.residuals(z)
+    out = {}
+    for k, name in enumerate(problem.free):
+        if 1e-3 < z[k] < 1.0 - 1e-3:
+            continue
+        side, s = ("upper", 1.0) if z[k] >= 0.5 else ("lower", -1.0)
+        pull = r * ident["jacobian"][:, k] * s
+        order = [i for i in np.argsort(pull) if pull[i] < 0][:top]
+        out[name] = (side, [TARGETS[i].name for i in order])
+    return out

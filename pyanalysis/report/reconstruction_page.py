@@ -1,0 +1,310 @@
+"""docs/reconstruction.md: the reconstructed data set, how well it meets the thesis, what
+the targets pin, and the held-out comparison.
+
+Every number of the page is computed from a stored fit
+(``pyanalysis/identification/data/reconstructed.json``, written by
+``python scripts/reconstruct.py``) and the model.
+"""
+
+from __future__ import annotations
+
+import json
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from ..identification.fit import Problem, bound_conflicts, cost_slices, identifiability
+from ..identification.parameters import PARAMETERS, apply, independent_values
+from ..identification.targets import TARGETS
+from .validation import closed_form_at_table1, load_table1, section_vi_rows
+
+__all__ = ["FIT_FILE", "load_fit", "save_fit", "page", "readme_block", "slices_figure"]
+
+FIT_FILE = "reconstructed.json"
+
+
+def _fit_path() -> Path:
+    return Path(str(resources.files("pyanalysis.identification") / "data" / FIT_FILE))
+
+
+def load_fit() -> dict:
+    """The stored reconstruction: per reading of the transition's end, the optima of each
+    seed, their costs, the best parameters [their units] and the search settings."""
+    return json.loads(_fit_path().read_text())
+
+
+def save_fit(results: dict, settings: dict, path: Path | None = None) -> Path:
+    """Store fits (reading -> :class:`~pyanalysis.identification.fit.FitResult`).
+
+    Parameters
+    ----------
+    results : dict
+        ``"fortran"`` and/or ``"nozzles_zero"`` -> FitResult.
+    settings : dict
+        The search's settings (seeds, population, generations), stored beside.
+    path : Path, optional
+        Default the package's ``identification/data/reconstructed.json``.
+    """
+    out = {"parameters": [p.name for p in PARAMETERS], "settings": settings, "readings": {}}
+    for reading, r in results.items():
+        out["readings"][reading] = {
+            "x": [float(v) for v in r.x], "cost": float(r.cost), "independent_cost": float(r.independent_cost),
+            "seeds": list(r.seeds), "optima": [[float(v) for v in o] for o in r.optima],
+            "costs": [float(c) for c in r.costs], "evaluations": int(r.evaluations),
+        }
+    path = _fit_path() if path is None else Path(path)
+    path.write_text(json.dumps(out, indent=1) + "\n")
+    return path
+
+
+def _fmt(v, digits=4):
+    return "n/a" if not np.isfinite(v) else f"{v:.{digits}g}"
+
+
+def slices_figure(problem: Problem, x, path: Path) -> Path:
+    """The cost across each parameter's bounds, the others at the optimum (a PNG).
+
+    Parameters
+    ----------
+    problem : Problem
+    x : array_like
+        The optimum, all parameters in their units.
+    path : Path
+    """
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    sl = cost_slices(problem, x)
+    n = len(sl)
+    cols = 4
+    rows = -(-n // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.6 * rows), squeeze=False)
+    names = [p.name for p in PARAMETERS]
+    for ax, (name, (values, costs)) in zip(axes.flat, sl.items()):
+        p = PARAMETERS[names.index(name)]
+        ax.semilogy(values, costs, "o-", ms=3)
+        ax.axvline(x[names.index(name)], color="C3", lw=0.8, label="optimum")
+        ax.axvline(independent_values(problem.d)[names.index(name)], color="0.5", lw=0.8, ls="--",
+                   label="independent")
+        ax.set_title(name, fontsize="small")
+        ax.set_xlabel(p.unit, fontsize="x-small")
+        ax.tick_params(labelsize="x-small")
+        ax.grid(True, alpha=0.3)
+    for ax in list(axes.flat)[n:]:
+        ax.set_visible(False)
+    axes.flat[0].legend(fontsize="x-small")
+    axes.flat[0].set_ylabel("cost (tolerance units)", fontsize="x-small")
+    fig.suptitle("Reconstruction: cost across each parameter's bounds, the others at the optimum "
+                 "(slices, not re-optimized profiles)", fontsize="small")
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.12, top=0.86, wspace=0.35, hspace=0.6)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def readme_block(d, stored: dict | None = None, text: str | None = None) -> str:
+    """The README's summary of the held-out comparison (between its reconstruction markers).
+
+    Parameters
+    ----------
+    d : AircraftData
+        The independent data set.
+    stored : dict, optional
+        :func:`load_fit` (read if not given).
+    text : str, optional
+        :func:`page` already made from the same fit (made if not given).
+    """
+    text = page(d, stored) if text is None else text
+    held = text.split("## Held out: Hawker Siddeley's Table I")[1]
+    rms = held.split("RMS relative error, independent -> reconstructed: ")[1].split("\n(M_q")[0]
+    non = held.split("## Held out: the nonaccelerating transition (Appendix C port)\n\n")[1].split("\n\n## ")[0]
+    stored = load_fit() if stored is None else stored
+    main = stored["readings"]["fortran"]
+    return (f"Cost against the thesis's accelerating-transition results: {main['independent_cost']:.4g} "
+            f"(independent) -> {main['cost']:.4g} (reconstructed). Held out, Table I (closed form, RMS "
+            f"relative error, independent -> reconstructed): {rms.strip()}. Held out, the nonaccelerating "
+            f"transition:\n\n{non.strip()}")
+
+
+def page(d, stored: dict | None = None) -> str:
+    """docs/reconstruction.md from a stored fit.
+
+    Parameters
+    ----------
+    d : AircraftData
+        The independent data set.
+    stored : dict, optional
+        :func:`load_fit` (read if not given).
+    """
+    stored = load_fit() if stored is None else stored
+    readings = stored["readings"]
+    main = readings["fortran"]
+    x_rec = np.array(main["x"])
+    x_ind = independent_values(d)
+    problem = Problem(d, end="fortran")
+    from ..identification.parameters import to_unit
+    z_rec = to_unit(x_rec)
+    q_ind, q_rec = problem.quantities(problem.z0()), problem.quantities(z_rec)
+    r_ind, r_rec = problem.residuals(problem.z0()), problem.residuals(z_rec)
+    ident = identifiability(problem, x_rec)
+
+    t_rows = ["| target (thesis line) | thesis | tolerance | independent | reconstructed | residual (tolerances) |",
+              "|---|---|---|---|---|---|"]
+    for t, qi, qr, rr in zip(TARGETS, q_ind, q_rec, r_rec):
+        flag = "" if abs(rr) <= 1.0 else " **not met**"
+        t_rows.append(f"| {t.name} ({t.line}) | {t.value:g} {t.unit} | {t.tolerance:g} | {_fmt(qi)} | {_fmt(qr)} | "
+                      f"{rr:+.1f}{flag} |")
+
+    p_rows = ["| parameter | bounds | independent | reconstructed | 1-sigma | pinned | optima of the seeds |",
+              "|---|---|---|---|---|---|---|"]
+    names = [p.name for p in PARAMETERS]
+    for k, p in enumerate(PARAMETERS):
+        at_bound = (abs(x_rec[k] - p.lower) < 1e-3 * (p.upper - p.lower) or
+                    abs(x_rec[k] - p.upper) < 1e-3 * (p.upper - p.lower))
+        seeds = ", ".join(_fmt(o[k]) for o in main["optima"])
+        p_rows.append(f"| {p.name} [{p.unit}] | {p.lower:g} to {p.upper:g} | {_fmt(x_ind[k])} | {_fmt(x_rec[k])}"
+                      f"{' (at a bound)' if at_bound else ''} | {_fmt(ident['sigma'][k], 2)} | "
+                      f"{'yes' if ident['pinned'][k] else '**no**'} | {seeds} |")
+    b_rows = [f"- **{p.name}**: {p.bounds_source}." for p in PARAMETERS]
+
+    corr = ident["correlation"]
+    strong = [(names[i], names[j], corr[i, j]) for i in range(len(names)) for j in range(i + 1, len(names))
+              if np.isfinite(corr[i, j]) and abs(corr[i, j]) > 0.8]
+    strong_txt = "; ".join(f"{a} and {b} {c:+.2f}" for a, b, c in strong) or "none above 0.8"
+    sv = ", ".join(f"{v:.3g}" for v in ident["singular_values"])
+
+    # The other reading of the end (E31)
+    other = readings.get("nozzles_zero")
+    other_txt = ""
+    if other is not None:
+        pz = Problem(d, end="nozzles_zero")
+        rz = pz.residuals(to_unit(np.array(other["x"])))
+        other_txt = ("| parameter | reconstructed, end at the Fortran's last point | reconstructed, end at 0 deg |\n"
+                     "|---|---|---|\n" + "\n".join(
+                         f"| {p.name} | {_fmt(x_rec[k])} | {_fmt(other['x'][k])} |" for k, p in enumerate(PARAMETERS))
+                     + f"\n\nCost {main['cost']:.4g} (Fortran reading) and {other['cost']:.4g} (0 deg reading); "
+                       f"targets not met under the 0 deg reading: "
+                     + (", ".join(t.name for t, r in zip(TARGETS, rz) if abs(r) > 1.0) or "none") + ".")
+
+    # Held out: Table I, closed form at its rows
+    t1 = load_table1()
+    d_rec = apply(d, x_rec)
+    cf_ind, cf_rec = closed_form_at_table1(d), closed_form_at_table1(d_rec)
+    h_rows = ["| V kt | " + " | ".join(f"{k} HS / ind. / rec." for k in ("Xu", "Zw", "Mq", "Mu", "Mw")) + " |",
+              "|---" * 6 + "|"]
+    for i, r in t1.iterrows():
+        cells = []
+        for k, col in (("Xu", "Xu_b"), ("Zw", "Zw_b"), ("Mq", "Mq_w"), ("Mu", "Mu_b"), ("Mw", "Mw_b")):
+            cells.append(f"{r[col]:.3g} / {cf_ind[f'{k}_b'].iloc[i]:.3g} / {cf_rec[f'{k}_b'].iloc[i]:.3g}")
+        h_rows.append(f"| {r.V_kts:.0f} | " + " | ".join(cells) + " |")
+
+    def rms_rel(cf, k, col):
+        e = (cf[f"{k}_b"].to_numpy() - t1[col].to_numpy()) / np.abs(t1[col].to_numpy())
+        return float(np.sqrt(np.mean(e[1:] ** 2))) if k == "Mq" else float(np.sqrt(np.mean(e ** 2)))
+
+    summary = ", ".join(f"{k} {rms_rel(cf_ind, k, col):.0%} -> {rms_rel(cf_rec, k, col):.0%}"
+                        for k, col in (("Xu", "Xu_b"), ("Zw", "Zw_b"), ("Mq", "Mq_w"), ("Mu", "Mu_b")))
+    non_ind = {a: c for a, b, c in section_vi_rows(d, ("nonaccelerating",))}
+    non_rec = {a: c for a, b, c in section_vi_rows(d_rec, ("nonaccelerating",))}
+    thesis_non = {a: b for a, b, c in section_vi_rows(d, ("nonaccelerating",))}
+    n_rows = ["| where | thesis (Sec. VI) | independent | reconstructed |", "|---|---|---|---|"]
+    n_rows += [f"| {a} | {thesis_non[a]} | {non_ind[a]} | {non_rec[a]} |" for a in thesis_non]
+
+    not_met = [t.name for t, r in zip(TARGETS, r_rec) if abs(r) > 1.0]
+    conflicts = bound_conflicts(problem, x_rec, ident)
+    c_rows = [f"- **{name}** at its {side} bound, pulled past it by: {', '.join(ts) or 'none'}."
+              for name, (side, ts) in conflicts.items()]
+    po = stored["settings"].get("pinned_only")
+    po_txt = "" if po is None else (
+        f"Refitted with only the individually pinned parameters free ({', '.join(po['free'])}), the others at "
+        f"their independent values, the cost is {po['cost']:.4g} against {main['cost']:.4g}: the parameters "
+        "the local analysis does not pin one by one carry information jointly (their correlations above), "
+        "so the reconstructed data set keeps them at the optimum, flagged.")
+    settings = stored["settings"]
+    return f"""# Reconstruction of the lost data card
+
+*Generated by `python scripts/reconstruct.py` from the stored fit
+(`pyanalysis/identification/data/reconstructed.json`); do not edit by hand.*
+
+The thesis's Fig. 2 and its Fortran data cards are lost; the model's missing
+inputs were first estimated one at a time (`docs/data-provenance.md`, the
+**independent** data set). Here they are identified as an inverse problem from
+the thesis's own reported results of the accelerating transition (Sec. III and
+VI), through the port of its Appendix B program (1 s Euler steps, as the
+thesis): `pyanalysis.identification`. Each residual is the port's quantity less
+the thesis's number, over a tolerance that reflects how the thesis states it
+(half a unit of the last printed digit; one unit for "about"). The search:
+differential evolution from seeds {settings['seeds']} (population {settings['popsize']} x
+{len(PARAMETERS)}, {settings['maxiter']} generations), each optimum polished by bounded least
+squares. "The completion of the transition" is read as the Fortran's last
+printed point (nozzles at 7 deg, 22 s; `docs/errata.md` E31); the other reading
+is reported below.
+
+**Held out**, never read by the fit (`tests/test_identification.py` checks it):
+Hawker Siddeley's Table I and the nonaccelerating transition (Appendix C).
+
+## The targets
+
+Cost (half the sum of squared residuals): independent {0.5 * float(r_ind @ r_ind):.4g},
+reconstructed {main['cost']:.4g}.
+
+{chr(10).join(t_rows)}
+
+Not met within their tolerance together: {", ".join(not_met) or "none"}.
+
+## The parameters
+
+{chr(10).join(p_rows)}
+
+Bounds:
+
+{chr(10).join(b_rows)}
+
+## What the targets pin
+
+Singular values of the weighted Jacobian (residuals in tolerances per unit of
+each parameter's bounds): {sv}. Correlations beyond 0.8: {strong_txt}. A
+parameter not pinned (1-sigma above a quarter of its bounds' width) is held by
+its bounds, not by the thesis's results: its independent estimate stands.
+The figure shows the cost across each parameter's bounds with the others at
+the optimum.
+
+![cost slices](figures/reconstruction_slices.png)
+
+{po_txt}
+
+## Targets that conflict with the bounds
+
+The optimum sits on these bounds; the targets that would be met better past
+them (the strongest first) say where the thesis's aircraft, or the thesis's
+model of it, differs from what the bounds allow:
+
+{chr(10).join(c_rows) or "None: the optimum is inside every bound."}
+
+## The other reading of the end of the transition (E31)
+
+{other_txt}
+
+## Held out: Hawker Siddeley's Table I
+
+The closed form at each Table I row (body axes at the wing-body a.c.; the
+nozzle angle of the Appendix B port at that speed), Hawker Siddeley / independent
+/ reconstructed. RMS relative error, independent -> reconstructed: {summary}
+(M_q over 75-200 kt; 50 kt's -0.96 is an OCR error).
+
+{chr(10).join(h_rows)}
+
+## Held out: the nonaccelerating transition (Appendix C port)
+
+{chr(10).join(n_rows)}
+
+## Not yet done
+
+The reconstructed set is not yet a JSBSim data set: the FDM (`load_fdm`, the
+scripts, the `jsbsim` CLI) flies the independent one. Until it is, the
+comparisons above are the thesis's programs' (the closed form and the ports),
+not the flown transition's.
+"""

@@ -1,0 +1,145 @@
+"""The reconstruction's targets, parameters and objective (pyanalysis.identification).
+
+The fit itself is a command (scripts/reconstruct.py, minutes); here: that the
+targets are the thesis's accelerating-transition statements and nothing held out,
+that the objective reads nothing held out, and a synthetic round trip (targets
+made from a known data set are recovered), the analytic check of the inverse.
+"""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import REPO_ROOT
+from pyanalysis.identification import fit as fitmod
+from pyanalysis.identification.parameters import PARAMETERS, apply, independent_values
+from pyanalysis.identification.targets import TARGETS, end_point
+from pyanalysis.thesis.transitions import accelerating
+
+THESIS = REPO_ROOT.parent / "shared" / "thesis" / "GAM-AE-68-11-winters-1968.txt"
+
+
+@pytest.fixture(scope="module")
+def thesis_lines():
+    if not THESIS.is_file():
+        pytest.skip(f"the thesis text is not at {THESIS}")
+    return THESIS.read_text().splitlines()
+
+
+@pytest.mark.parametrize("target", TARGETS, ids=lambda t: t.name)
+def test_each_target_quotes_its_line(thesis_lines, target):
+    assert target.quote in thesis_lines[target.line - 1], (target.line, target.quote)
+
+
+def test_targets_hold_nothing_from_table1_or_appendix_c(thesis_lines):
+    """Held out: Table I (its heading to Section V) and Appendix C (to the end of the text),
+    and every statement about the nonaccelerating transition."""
+    t1 = next(i for i, l in enumerate(thesis_lines, 1) if l.startswith("Table I"))
+    sec5 = next(i for i, l in enumerate(thesis_lines, 1) if l.startswith("V. Equations of Motion"))
+    appc = next(i for i, l in enumerate(thesis_lines, 1) if l.startswith("Appendix C"))
+    nonacc = next(i for i, l in enumerate(thesis_lines, 1) if l.startswith("Stability of the Nonaccelerating"))
+    primary = next(i for i, l in enumerate(thesis_lines, 1) if l.startswith("Primary Conclusions"))
+    for t in TARGETS:
+        assert not t1 <= t.line < sec5 and t.line < appc and not nonacc <= t.line < primary, t.name
+        assert "nonaccelerating" not in t.quote.lower(), t.name
+
+
+def test_the_objective_reads_nothing_held_out(monkeypatch, data):
+    """Evaluating the objective never loads Table I nor runs the Appendix C port."""
+    import pyanalysis.thesis.table1 as table1
+    import pyanalysis.thesis.transitions as transitions
+
+    def refuse(*a, **k):
+        raise AssertionError("the fit read held-out data")
+
+    monkeypatch.setattr(table1, "load_table1", refuse)
+    monkeypatch.setattr(table1, "_table", refuse)
+    monkeypatch.setattr(transitions, "nonaccelerating", refuse)
+    problem = fitmod.Problem(data)
+    assert np.all(np.isfinite(problem.residuals(problem.z0())))
+
+
+def test_end_readings(data):
+    """E31: the Fortran's last printed point has the nozzles at 7 deg, at 22 s (84 deg less
+    22 steps of 3.5 deg; the next step would take them below 0.1 rad = 5.73 deg); the other
+    reading is the nozzles at 0 deg, at 24 s."""
+    pts = accelerating(data)
+    f, z = end_point(pts, "fortran"), end_point(pts, "nozzles_zero")
+    assert f.t_s == 22.0 and f.nozzle_deg == pytest.approx(7.0)
+    assert z.t_s == 24.0 and z.nozzle_deg == 0.0
+    assert math.degrees(0.1) > f.nozzle_deg - 3.5
+
+
+def test_bounds_hold_the_independent_estimates(data):
+    x0 = independent_values(data)
+    for p, v in zip(PARAMETERS, x0):
+        assert p.lower <= v <= p.upper, (p.name, v)
+
+
+def test_applying_the_independent_values_changes_nothing(data):
+    """Bookkeeping: the parameter vector of the independent data set, applied to it, gives it
+    back (the nozzles re-placed by the provenance's hover balance land within the XML's
+    rounding of them, 0.01 in)."""
+    d2 = apply(data, independent_values(data))
+    assert d2.weight_lbf == data.weight_lbf and d2.x_cg_in == pytest.approx(data.x_cg_in, abs=1e-9)
+    assert d2.Iyy_slug_ft2 == pytest.approx(data.Iyy_slug_ft2, rel=1e-12)
+    for k in ("cold_nozzle", "hot_nozzle", "intake"):
+        assert d2.stations_in[k] == pytest.approx(data.stations_in[k], abs=0.01), k
+
+
+def test_synthetic_round_trip_recovers_a_known_data_set(data):
+    """Targets made by the port from a known data set (weight 13,300 lb, CG 0.13 MAC) are met by
+    the fit from the independent set, which recovers both: within 0.1 % of each bound's width,
+    well inside what the targets' tolerances allow (the residuals here are exact functions of
+    the two parameters, so only the solver's tolerance is left)."""
+    from scipy.optimize import least_squares
+
+    names = [p.name for p in PARAMETERS]
+    x_true = independent_values(data)
+    x_true[names.index("weight_lbf")] = 13300.0
+    x_true[names.index("cg_mac")] = 0.13
+    truth = fitmod.Problem(data, free=("weight_lbf", "cg_mac"))
+    from pyanalysis.identification.parameters import to_unit
+    z_true = to_unit(x_true)[[0, 2]]
+    values = tuple(truth.quantities(z_true))
+    problem = fitmod.Problem(data, free=("weight_lbf", "cg_mac"), values=values)
+    sol = least_squares(problem.residuals, problem.z0(), bounds=(0.0, 1.0), diff_step=1e-3, xtol=1e-10)
+    assert sol.x == pytest.approx(z_true, abs=1e-3), (sol.x, z_true)
+
+
+def test_stored_fit_is_current(data):
+    """Bookkeeping: the stored reconstruction (scripts/reconstruct.py) still has the cost it
+    recorded under the current model and targets (else rerun the fit), and improves on the
+    independent data set's."""
+    from pyanalysis.identification.parameters import to_unit
+    from pyanalysis.report.reconstruction_page import load_fit
+    stored = load_fit()
+    assert stored["parameters"] == [p.name for p in PARAMETERS]
+    for reading, r in stored["readings"].items():
+        problem = fitmod.Problem(data, end=reading)
+        assert problem.cost(to_unit(r["x"])) == pytest.approx(r["cost"], rel=1e-9), reading
+        assert problem.cost(problem.z0()) == pytest.approx(r["independent_cost"], rel=1e-9), reading
+        assert r["cost"] < r["independent_cost"]
+
+
+@pytest.fixture(scope="module")
+def page_text(data):
+    from pyanalysis.report.reconstruction_page import page
+    return page(data)
+
+
+def test_reconstruction_page_is_current(page_text):
+    """Stored copy: docs/reconstruction.md is generated from the stored fit and must match."""
+    assert (REPO_ROOT / "docs" / "reconstruction.md").read_text() == page_text, \
+        "docs/reconstruction.md is stale: run python scripts/reconstruct.py --page-only"
+
+
+def test_readme_reconstruction_block_is_current(data, page_text):
+    """Stored copy: the README's summary of the held-out comparison is generated from the fit."""
+    from pyanalysis.report.reconstruction_page import readme_block
+    text = (REPO_ROOT / "README.md").read_text()
+    block = text.split("<!-- reconstruction:begin -->\n")[1].split("<!-- reconstruction:end -->")[0].strip()
+    assert block == readme_block(data, text=page_text), \
+        "README.md's reconstruction block is stale: run scripts/reconstruct.py --page-only"
