@@ -267,10 +267,12 @@ Bounds:
 
 Singular values of the weighted Jacobian (residuals in tolerances per unit of
 each parameter's bounds): {sv}. Correlations beyond 0.8: {strong_txt}. A
-parameter not pinned (1-sigma above a quarter of its bounds' width) is held by
-its bounds, not by the thesis's results: its independent estimate stands.
-The figure shows the cost across each parameter's bounds with the others at
-the optimum.
+parameter is flagged not pinned when its marginal 1-sigma (from (J^T J)^-1, the
+residuals in tolerances) exceeds a quarter of its bounds' width: the targets
+then trade it against the parameters it is correlated with, and do not fix it on
+their own. At a bound the local Jacobian is one-sided, so the figure matters
+more there: the cost across each parameter's bounds with the others held at the
+optimum.
 
 ![cost slices](figures/reconstruction_slices.png)
 
