@@ -20,7 +20,8 @@ os.environ.setdefault("JSBSIM_DEBUG", "0")
 
 import jsbsim  # noqa: E402
 
-from pyanalysis.model import FlightState, apply_state, load_fdm  # noqa: E402
+from pyanalysis.fdm.transitions import hover_nozzle_deg  # noqa: E402
+from pyanalysis.model import FlightState, apply_state, load_fdm, neutral_stick_in  # noqa: E402
 from pyanalysis.fdm.trim import trim  # noqa: E402
 
 DURATION_S = 30.0
@@ -28,7 +29,8 @@ DURATION_S = 30.0
 
 def p1127_hover():
     fdm = load_fdm()
-    hover = trim(fdm, FlightState(theta_deg=6.0, nozzle_deg=84.0, rpm_pct=92.0, stick_in=-1.4))
+    hover = trim(fdm, FlightState(theta_deg=6.0, nozzle_deg=hover_nozzle_deg(6.0), rpm_pct=92.0,
+                                  stick_in=neutral_stick_in()))
     apply_state(fdm, replace(hover.state, attitude_hold=True, theta_ref_deg=6.0))
     return fdm
 

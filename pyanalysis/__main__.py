@@ -22,7 +22,10 @@ def main(argv=None) -> int:
     """
     from .cli import OneLineParser
 
+    from . import __version__
+
     ap = OneLineParser(prog="python -m pyanalysis", description="Facts about the installed P.1127 package.")
+    ap.add_argument("--version", action="version", version=__version__)
     sub = ap.add_subparsers(dest="command", required=True, parser_class=argparse.ArgumentParser)
     sub.add_parser("root", help="print the JSBSim root directory of the model (for jsbsim --root)")
     sub.add_parser("version", help="print the package version")
@@ -31,7 +34,6 @@ def main(argv=None) -> int:
         from .model.files import jsbsim_root
         print(jsbsim_root())
     else:
-        from . import __version__
         print(__version__)
     return 0
 

@@ -5,7 +5,7 @@
   hold on, for 30 s. The engine speed, nozzle angle and stick are the hover
   trim of the model (python scripts/hover.py prints it;
   tests/test_hover.py checks that they still trim it).
-  Run: jsbsim --root . --script scripts/hover.xml
+  Run: jsbsim --root "$(python -m pyanalysis root)" --script scripts/hover.xml
  </description>
  <use aircraft="P1127" initialize="hover500"/>
  <run start="0.0" end="30.0" dt="0.008333333333333333">

@@ -63,10 +63,72 @@ def test_slow_rate_is_refused_first_with_its_limit(capsys):
     assert f"{slowest:.2f} deg/s" in " ".join(accel_transition.parser().format_help().split())
 
 
-def test_a_rate_just_above_the_limit_completes():
-    """The slowest accepted rate flies to the end of the transition within the script's end time."""
-    tr = fly_accelerating(rate_dps=minimum_rate_dps() * 1.02, fglin_above_kts=None, every_kts=1000.0)
-    assert tr.timeseries.nozzle_deg.iloc[-1] == 0.0 and tr.timeseries.t_s.iloc[-1] < script_end_s()
+def test_a_slow_transition_that_departs_stops_with_one_line(capsys):
+    """Between the script's limit and about 1.5 deg/s the attitude hold loses the aircraft
+    (it tumbled or flew into the ground, and used to exit 0 with NaN or nonsense): one line
+    naming the departure, exit 1, no output files."""
+    from pyanalysis.errors import ModelError
+    with pytest.raises(ModelError, match="departed at t = .* attitude hold lost control"):
+        fly_accelerating(rate_dps=1.0, fglin_above_kts=None, every_kts=1000.0)
+
+
+def test_slow_transition_exit_code(tmp_path):
+    out = subprocess.run([sys.executable, str(REPO_ROOT / "scripts" / "accel_transition.py"), "--rate", "1.0",
+                          "--out", str(tmp_path), "--quiet"], capture_output=True, text=True, timeout=120)
+    lines = [line for line in out.stderr.splitlines() if line.strip()]
+    assert out.returncode == 1 and len(lines) == 1 and "departed" in lines[0], out.stderr
+    assert not (tmp_path / "roots.csv").exists()
+
+
+@pytest.mark.parametrize("argv,option", [
+    (["--nozzle0", "0"], "--nozzle0"), (["--rate", "1e9"], "--rate"), (["--rate", "101"], "--rate"),
+], ids=["nozzle0 0", "rate 1e9", "rate 101"])
+def test_accel_transition_refuses_what_it_cannot_fly(argv, option, capsys):
+    code, lines = _exit_code(accel_transition.main, [*argv, "--out", "x"], capsys)
+    assert code == 2 and len(lines) == 1 and option in lines[0], lines
+
+
+@pytest.mark.parametrize("argv,option", [
+    (["--transition", "accelerating", "--dt", "1e-5"], "--dt"),
+    (["--transition", "accelerating", "--dt", "1e9"], "--dt"),
+    (["--transition", "accelerating", "--rate", "0.01"], "--rate"),
+    (["--transition", "accelerating", "--rate", "1e9"], "--rate"),
+    (["--transition", "nonaccelerating", "--dv", "0.001"], "--dv"),
+], ids=lambda a: " ".join(a) if isinstance(a, list) else a)
+def test_export_derivatives_ranges(argv, option, capsys):
+    """The thesis ports' steps have the same clear limits as the FDM scripts (--dt 1e-5 and
+    --dv 0.001 used to run without bound; --dt 1e9 wrote V = 1e9 kt)."""
+    code, lines = _exit_code(export_derivatives.main, [*argv, "--out", "x.csv"], capsys)
+    assert code == 2 and len(lines) == 1 and option in lines[0], lines
+
+
+def test_hover_duration_has_a_limit(capsys):
+    code, lines = _exit_code(hover.main, ["--duration", "1e9", "--out", "x"], capsys)
+    assert code == 2 and len(lines) == 1 and "--duration" in lines[0], lines
+
+
+def test_a_column_of_round_off_is_written_as_zero(tmp_path):
+    """A column that is round-off throughout (the steady climb angle, 1e-14 deg) and central-
+    difference noise (1e-10 of a column's scale) are written as 0."""
+    df = pd.DataFrame({"gamma_deg": [4e-15, -1e-14, 7e-15], "Mwdot": [-1.9e-15, -8e-4, 3e-4]})
+    path = write_csv(df, tmp_path / "x.csv", {"gamma_deg": "deg", "Mwdot": "1/ft"}, "t")
+    back = pd.read_csv(path, comment="#")
+    assert back.gamma_deg.tolist() == [0.0, 0.0, 0.0]
+    assert back.Mwdot.iloc[0] == 0.0 and back.Mwdot.iloc[1] == -8e-4
+
+
+def test_headers_name_only_the_sources_present(tmp_path):
+    df = pd.DataFrame({"source": ["jsbsim", "closed_form"], "V_kts": [1.0, 1.0]})
+    path = write_csv(df, tmp_path / "d.csv", {"source": UNITS["source"], "V_kts": "kt"}, "t")
+    line = next(l for l in path.read_text().splitlines() if l.startswith("# source:"))
+    assert "jsbsim" in line and "closed_form" in line and "hawker_siddeley" not in line
+
+
+def test_python_m_pyanalysis_version():
+    out = subprocess.run([sys.executable, "-m", "pyanalysis", "--version"], capture_output=True, text=True,
+                         timeout=60, cwd=REPO_ROOT)
+    import pyanalysis
+    assert out.returncode == 0 and out.stdout.strip() == pyanalysis.__version__
 
 
 @pytest.mark.parametrize("main,extra", [

@@ -281,9 +281,10 @@ def test_alpha_and_gamma_ranges_ignore_the_hover_points(closing):
     assert lo <= fast.alpha_deg.min() and hi >= fast.alpha_deg.max()
     assert gamma_ax.get_ylim()[1] < 87.0
     for ax in (alpha_ax, gamma_ax):
-        assert any(f"y range from V > {LOW_SPEED_KTS:g} kt" in t.get_text() for t in ax.texts)
-    # the points are still drawn (clipped), not dropped
-    assert -81.0 in alpha_ax.lines[0].get_ydata()
+        assert any(f"drawn from V > {LOW_SPEED_KTS:g} kt" in t.get_text() for t in ax.texts)
+    # the meaningless hover angles are not drawn (a vertical spike at V = 0 otherwise)
+    assert -81.0 not in alpha_ax.lines[0].get_ydata()
+    assert np.all(alpha_ax.lines[0].get_xdata() > LOW_SPEED_KTS)
 
 
 def test_constant_climb_angle_is_not_plotted_as_noise(closing):

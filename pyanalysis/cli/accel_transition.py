@@ -77,8 +77,9 @@ def parser() -> OneLineParser:
                                               "and Hawker Siddeley's Table I.")
     ap.add_argument("--out", type=Path, default=Path("out/accel_transition"), help="output folder")
     ap.add_argument("--rate", type=positive("--rate"), default=3.5,
-                    help="nozzle retraction rate, deg/s (3.5); at least the start angle over the script's end "
-                         f"time ({minimum_rate_dps():.2f} deg/s from the hover angle)")
+                    help="nozzle retraction rate, deg/s (3.5); at most 100, at least the start angle over the "
+                         f"script's end time ({minimum_rate_dps():.2f} deg/s from the hover angle); a slow "
+                         "transition the attitude hold cannot fly stops with one line (exit 1)")
     ap.add_argument("--nozzle0", type=float, default=None,
                     help=f"start nozzle angle, deg, within the actuator's travel ({lo:g}-{hi:g}; "
                          "default: the hover angle, thrust vertical)")
@@ -95,7 +96,7 @@ def main(argv=None) -> int:
     argv : list of str, optional
         Arguments (default ``sys.argv[1:]``).
     """
-    from ..fdm.transitions import minimum_rate_dps
+    from ..fdm.transitions import MAXIMUM_RATE_DPS, minimum_rate_dps
     from ..model import nozzle_range_deg
 
     ap = parser()
@@ -103,6 +104,10 @@ def main(argv=None) -> int:
     lo, hi = nozzle_range_deg()
     if args.nozzle0 is not None and not lo <= args.nozzle0 <= hi:
         ap.error(f"--nozzle0 {args.nozzle0:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
+    if args.nozzle0 is not None and args.nozzle0 <= lo:
+        ap.error(f"--nozzle0 {args.nozzle0:g} deg: the nozzles are already aft, nothing to retract")
+    if args.rate > MAXIMUM_RATE_DPS:
+        ap.error(f"--rate {args.rate:g} deg/s is above {MAXIMUM_RATE_DPS:g} deg/s, about the nozzle drive's slew")
     slowest = minimum_rate_dps(nozzle0_deg=args.nozzle0)
     if args.rate < slowest:
         ap.error(f"--rate {args.rate:g} deg/s is too slow: the script runs at most its end time, "

@@ -12,6 +12,10 @@ from . import OneLineParser, positive, run, writable_folder
 
 PROG = "export_derivatives.py"
 
+DT_RANGE_S = (0.05, 1.0)
+"""Euler steps [s] accepted: the thesis's 1 s, or finer down to 0.05 s (the port has
+converged there: halving 0.25 s moves the end speed by under half what 1 -> 0.25 s did)."""
+
 
 def main(argv=None) -> int:
     """Run the command; returns the exit code.
@@ -27,11 +31,19 @@ def main(argv=None) -> int:
     ap.add_argument("--transition", required=True, choices=["accelerating", "nonaccelerating"])
     ap.add_argument("--out", required=True, type=Path, help="derivatives CSV to write")
     ap.add_argument("--roots", type=Path, help="also write the roots to this CSV")
-    ap.add_argument("--dt", type=positive("--dt"), default=1.0, help="accelerating: Euler step, s (thesis 1 s)")
+    ap.add_argument("--dt", type=positive("--dt"), default=1.0,
+                    help="accelerating: Euler step, s (thesis 1 s), 0.05 to 1")
     ap.add_argument("--rate", type=positive("--rate"), default=3.5,
-                    help="accelerating: nozzle rate, deg/s (thesis 3.5)")
-    ap.add_argument("--dv", type=positive("--dv"), default=10.0, help="nonaccelerating: speed step, ft/s (thesis 10)")
+                    help="accelerating: nozzle rate, deg/s (thesis 3.5), as accel_transition.py accepts")
+    ap.add_argument("--dv", type=positive("--dv"), default=10.0,
+                    help="nonaccelerating: speed step, ft/s (thesis 10), 1 to 50")
     args = ap.parse_args(argv)
+    from ..fdm.transitions import DV_RANGE_FPS, MAXIMUM_RATE_DPS, minimum_rate_dps
+    limits = {"--dt": (args.dt, DT_RANGE_S, "s"), "--rate": (args.rate, (minimum_rate_dps(), MAXIMUM_RATE_DPS), "deg/s"),
+              "--dv": (args.dv, DV_RANGE_FPS, "ft/s")}
+    for option, (value, (lo, hi), unit) in limits.items():
+        if not lo <= value <= hi:
+            ap.error(f"{option} {value:g} {unit} is outside {lo:.3g} to {hi:.3g} {unit}")
     for option, path in (("--out", args.out), ("--roots", args.roots)):
         if path is not None:
             if path.is_dir():

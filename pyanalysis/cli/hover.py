@@ -8,6 +8,10 @@ from . import OneLineParser, positive, run, writable_folder
 
 PROG = "hover.py"
 
+MAX_DURATION_S = 600.0
+"""The longest hover flown [s]: ten minutes, 72,000 steps of 1/120 s (the attitude hold's
+behaviour is settled well within the 30 s default)."""
+
 COLUMNS = {
     "t_s": ("simulation/sim-time-sec", "s"), "h_ft": ("position/h-sl-ft", "ft"),
     "theta_deg": ("attitude/theta-deg", "deg"), "u_fps": ("velocities/u-fps", "ft/s, body x forward"),
@@ -27,10 +31,12 @@ def main(argv=None) -> int:
     """
     ap = OneLineParser(prog=PROG, description="Trim the P.1127 in the hover and fly it with the attitude hold.")
     ap.add_argument("--duration", type=positive("--duration"), default=30.0,
-                    help="flight time after the trim, s (default 30)")
+                    help="flight time after the trim, s (default 30, at most 600)")
     ap.add_argument("--out", type=Path, default=Path("out/hover"),
                     help="output folder, created if needed (default out/hover)")
     args = ap.parse_args(argv)
+    if args.duration > MAX_DURATION_S:
+        ap.error(f"--duration {args.duration:g} s is above {MAX_DURATION_S:g} s")
     out = writable_folder(ap, "--out", args.out)
 
     from dataclasses import replace

@@ -43,7 +43,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     lo, hi = (math.degrees(declared(f"aero/alpha-{e}-flaps50-rad")) for e in ("min", "max"))
     if not lo <= args.alpha <= hi:
-        ap.error(f"--alpha {args.alpha:g} deg is outside the linear lift range with flaps 50 ({lo:.1f} to {hi:.1f} deg)")
+        ap.error(f"--alpha {args.alpha:g} deg is outside the linear lift range with flaps 50 ({lo:.2f} to {hi:.2f} deg)")
     if not dv_lo <= args.dv <= dv_hi:
         ap.error(f"--dv {args.dv:g} ft/s is outside {dv_lo:g} to {dv_hi:g} ft/s "
                  f"(the thesis steps 10 ft/s; a smaller step means more trims than the transition needs)")
@@ -76,7 +76,7 @@ def main(argv=None) -> int:
                    for v in hs.V_kts]
     (out / "table1_comparison.md").write_text(
         "Hawker Siddeley's Table I is of the accelerating transition; the points here are the nonaccelerating "
-        "transition's nearest speeds (within one speed step), at alpha 6 deg.\n\n"
+        f"transition's nearest speeds (within one speed step), at alpha {args.alpha:g} deg.\n\n"
         + table1_markdown(pd.concat([derivs, hs], ignore_index=True)) + "\n")
     if not args.no_figures:
         progress("drawing figures")

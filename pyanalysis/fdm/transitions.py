@@ -38,7 +38,8 @@ from .linearize import linearize_at
 from .trim import state_at, trim
 
 __all__ = ["SamplePoint", "Transition", "fly_accelerating", "fly_steady", "Progress",
-           "TIMESERIES", "TIMESERIES_UNITS", "DV_RANGE_FPS", "CrossCheck", "fglinearization_eigenvalues", "minimum_rate_dps", "hover_nozzle_deg", "script_end_s"]
+           "TIMESERIES", "TIMESERIES_UNITS", "DV_RANGE_FPS", "MAXIMUM_RATE_DPS", "DEPARTURE_ATTITUDE_DEG",
+           "DEPARTURE_HEIGHT_FT", "CrossCheck", "fglinearization_eigenvalues", "minimum_rate_dps", "hover_nozzle_deg", "script_end_s"]
 
 TIMESERIES = {
     "t_s": "simulation/sim-time-sec", "V_kts": "velocities/vtrue-kts", "alpha_deg": "aero/alpha-deg",
@@ -218,7 +219,7 @@ class CrossCheck:
         self.ids = list(states)
         states = [states[i] for i in self.ids]
         self._pool = None
-        cores = os.cpu_count() or 1
+        cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
         if background and "fork" in mp.get_all_start_methods() and cores > 1 and states:
             from concurrent.futures import ProcessPoolExecutor
             # One worker per core, the points dealt out in turn: the caller's own work
@@ -313,6 +314,12 @@ def hover_nozzle_deg(theta_deg: float) -> float:
     return 90.0 - theta_deg - declared("propulsion/pegasus/engine-offset-deg")
 
 
+MAXIMUM_RATE_DPS = 100.0
+"""The fastest nozzle rate [deg/s] accepted: about the slew of the Pegasus's powered
+nozzle drive (the model's default actuator rate is 90 deg/s, an estimate,
+docs/data-provenance.md); faster, the nozzles would move in a step."""
+
+
 def minimum_rate_dps(theta_deg: float = 6.0, nozzle0_deg: float | None = None) -> float:
     """The slowest nozzle rate [deg/s] the script completes within its end time.
 
@@ -378,6 +385,10 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
     if nozzle0_deg is not None and not lo <= nozzle0_deg <= hi:
         raise ModelError(f"start nozzle angle {nozzle0_deg:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
     start = hover_nozzle_deg(theta_deg) if nozzle0_deg is None else nozzle0_deg
+    if start <= lo:
+        raise ModelError(f"start nozzle angle {start:g} deg: the nozzles are already aft, nothing to retract")
+    if rate_dps > MAXIMUM_RATE_DPS:
+        raise ModelError(f"nozzle rate {rate_dps:g} deg/s is above {MAXIMUM_RATE_DPS:g} deg/s")
     slowest = minimum_rate_dps(theta_deg, nozzle0_deg)
     if rate_dps < slowest:
         raise ModelError(f"nozzle rate {rate_dps:g} deg/s is too slow: from {start:g} deg the script "
@@ -403,7 +414,7 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
         # nozzles there at the initial condition, where the actuator has no rate limit.
         fdm["fcs/nozzle-cmd-deg"] = start
         fdm.run_ic()
-        rows, states = _fly(fdm, every_kts, progress)
+        rows, states = _fly(fdm, every_kts, progress, theta_deg)
         fdm = None  # closes JSBSim's output file before the scratch folder goes
     def checked(state):
         return fglin_above_kts is not None and state.V_fps / KTS_TO_FPS > fglin_above_kts
@@ -424,13 +435,42 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
     return tr
 
 
-def _fly(fdm, every_kts: float, progress) -> tuple[list, list]:
+DEPARTURE_ATTITUDE_DEG = 20.0
+"""How far [deg] the attitude may leave the held one before the flight counts as a
+departure: the hold keeps the P.1127 within about 1 deg on the thesis's transition;
+20 deg off, it has lost control and the transition is no longer the thesis's."""
+
+DEPARTURE_HEIGHT_FT = 50.0
+"""The height [ft above sea level, the ground here] below which the transition has
+flown into the ground (it starts in the hover at 500 ft)."""
+
+
+def _departed(fdm, theta_ref_deg: float) -> str | None:
+    """Why the flight has left the transition, or None."""
+    theta, h = fdm["attitude/theta-deg"], fdm["position/h-sl-ft"]
+    if not (np.isfinite(theta) and np.isfinite(h) and np.isfinite(fdm["velocities/vtrue-kts"])):
+        return "the state is no longer finite"
+    if abs(theta - theta_ref_deg) > DEPARTURE_ATTITUDE_DEG:
+        return (f"the attitude hold lost control: attitude {theta:.0f} deg, {DEPARTURE_ATTITUDE_DEG:g} deg or more "
+                f"from the held {theta_ref_deg:g} deg")
+    if h < DEPARTURE_HEIGHT_FT:
+        return f"the aircraft came down to {h:.0f} ft (from the hover at 500 ft)"
+    return None
+
+
+def _fly(fdm, every_kts: float, progress, theta_ref_deg: float = 6.0) -> tuple[list, list]:
     """Run the loaded script to the end of the transition: the time series (every 0.1 s)
-    and the states at each target speed reached."""
+    and the states at each target speed reached; a departure (:func:`_departed`) is a
+    ModelError, not a transition."""
     targets = sorted(set(np.arange(0.0, 1000.0, every_kts)) | set(table1_speeds_kts()))
     rows, states, n = [], [], 0
     steps_per_sample = max(1, int(round(0.1 / fdm.get_delta_t())))
     while True:
+        why = _departed(fdm, theta_ref_deg)
+        if why:
+            raise ModelError(f"the accelerating transition departed at t = {fdm['simulation/sim-time-sec']:.1f} s, "
+                             f"V = {fdm['velocities/vtrue-kts']:.0f} kt: {why} (a slower nozzle rate or a lower "
+                             f"start angle than this model can fly)")
         if n % steps_per_sample == 0:
             rows.append(_snapshot(fdm))
         V = fdm["velocities/vtrue-kts"]

@@ -24,7 +24,7 @@ from ..derivatives import DERIVATIVES, UNITS as DERIVATIVE_UNITS, Derivatives
 from ..stability import modes
 from ..thesis.table1 import load_table1
 
-__all__ = ["UNITS", "ROOT_UNITS", "derivative_table", "root_table", "mode_rows", "write_csv",
+__all__ = ["UNITS", "ROOT_UNITS", "units_for", "derivative_table", "root_table", "mode_rows", "write_csv",
            "hawker_siddeley_table", "table1_markdown", "check_writable", "ROUND_OFF"]
 
 UNITS = {
@@ -52,9 +52,35 @@ ROOT_UNITS = {
 }
 """Column units of roots.csv."""
 
-ROUND_OFF = 1e-12
+ROUND_OFF = 1e-9
 """Values smaller than this fraction of their column's largest magnitude are
-written as 0: the round-off of central differences and of sums that cancel."""
+written as 0: the noise of the central differences (about 1e-9 of a column's
+scale: steps of 1e-2 ft/s on forces of 1e4 lbf known to 1e-12) and of sums that
+cancel."""
+
+ROUND_OFF_ABS = 1e-12
+"""Values smaller than this in magnitude are written as 0 whatever their column
+(a column that is round-off throughout, such as the steady transition's climb
+angle, 1e-14 deg): no physical quantity of these tables is that small."""
+
+
+def units_for(df: pd.DataFrame, units: dict) -> dict:
+    """``units`` with the ``source`` column's description naming only the sources present.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        A derivatives.csv or roots.csv frame.
+    units : dict
+        :data:`UNITS` or :data:`ROOT_UNITS`.
+    """
+    out = dict(units)
+    if "source" in df.columns and len(df):
+        present = [s for s in ("jsbsim", "closed_form", "fglinearization", "hawker_siddeley")
+                   if s in set(df["source"])]
+        described = {s.split(" (")[0].strip(): s for s in units["source"].split(" | ")}
+        out["source"] = " | ".join(described.get(s, s) for s in present)
+    return out
 
 
 def derivative_table(points, sources=None) -> pd.DataFrame:
@@ -116,13 +142,14 @@ def root_table(points) -> pd.DataFrame:
 
 
 def _clean(df: pd.DataFrame) -> pd.DataFrame:
-    """-0 and round-off (below :data:`ROUND_OFF` of the column's largest magnitude) as 0."""
+    """-0 and round-off (below :data:`ROUND_OFF` of the column's largest magnitude, or
+    :data:`ROUND_OFF_ABS`) as 0."""
     out = df.copy()
     for col in out.columns:
         if pd.api.types.is_float_dtype(out[col]):
             v = out[col].to_numpy(dtype=float)
             scale = np.nanmax(np.abs(v)) if np.isfinite(v).any() else 0.0
-            v = np.where(np.abs(v) <= ROUND_OFF * scale, 0.0, v) + 0.0  # + 0.0 turns -0.0 into 0.0
+            v = np.where(np.abs(v) <= max(ROUND_OFF * scale, ROUND_OFF_ABS), 0.0, v) + 0.0  # -0.0 -> 0.0
             out[col] = v
     return out
 
@@ -171,6 +198,8 @@ def write_csv(df: pd.DataFrame, path: Path | str, units: dict, title: str, notes
     missing = [c for c in df.columns if c not in units]
     if missing:
         raise ValueError(f"no unit for column(s) {missing}")
+    if "source" in units:
+        units = units_for(df, units)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("w") as f:

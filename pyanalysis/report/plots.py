@@ -438,14 +438,15 @@ def _performance_figure(timeseries: pd.DataFrame, transition: str):
         if col == "gamma_deg":
             ax.axhline(0.0, color="0.6", linewidth=0.8)
         if ok.any():
-            ax.plot(v[ok], y[ok], "-", color="C0", marker="." if ok.sum() < 60 else "", markersize=4)
-            sel, note = ok, None
+            sel, note, drawn = ok, None, ok
             if col in _VELOCITY_ANGLES:
                 fast = ok & (v > LOW_SPEED_KTS)
                 if fast.any() and (ok & ~fast).any():
-                    sel = fast
+                    # not drawn below the speed: a vertical spike of meaningless angles
+                    sel = drawn = fast
                     note = (f"{_VELOCITY_ANGLES[col]} undefined near V = 0; "
-                            f"y range from V > {LOW_SPEED_KTS:g} kt")
+                            f"drawn from V > {LOW_SPEED_KTS:g} kt")
+            ax.plot(v[drawn], y[drawn], "-", color="C0", marker="." if drawn.sum() < 60 else "", markersize=4)
             lim = _flat_limits(y[sel], ANGLE_FLAT_TOL_DEG, ANGLE_FLAT_HALF_RANGE_DEG)
             if lim is None and sel is not ok:
                 lim = _span_limits(y[sel])
