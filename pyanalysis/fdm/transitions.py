@@ -60,22 +60,39 @@ TIMESERIES_UNITS = {
 
 
 class Progress:
-    """A one-line progress report on stderr (rewritten in place on a terminal)."""
+    """A one-line progress report on stderr: rewritten in place on a terminal; elsewhere
+    (a log, CI) one line per phase (the text's first word), not per update.
+
+    Parameters
+    ----------
+    label : str
+        The tool's name, put before each report.
+    enabled : bool
+        False for silence.
+    """
 
     def __init__(self, label: str, enabled: bool = True):
         self.label, self.enabled = label, enabled
         self.tty = sys.stderr.isatty()
         self._last = ""
+        self._phase = None
 
     def __call__(self, text: str) -> None:
+        """Report ``text``.
+
+        Parameters
+        ----------
+        text : str
+        """
         if not self.enabled:
             return
         line = f"{self.label}: {text}"
         if self.tty:
             sys.stderr.write("\r" + line.ljust(len(self._last)))
             sys.stderr.flush()
-        elif line != self._last:
+        elif text.split(" ", 1)[0] != self._phase:
             sys.stderr.write(line + "\n")
+        self._phase = text.split(" ", 1)[0]
         self._last = line
 
     def done(self) -> None:
