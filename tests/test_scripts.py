@@ -19,7 +19,7 @@ def _run(*args, cwd=None):
 
 
 @pytest.mark.parametrize("script", ["accel_transition.py", "steady_transition.py", "export_derivatives.py",
-                                    "validate_table1.py", "hover.py"])
+                                    "validate_table1.py", "hover.py", "reconstruct.py"])
 def test_help(script):
     out = _run(SCRIPTS / script, "--help")
     assert out.returncode == 0 and "usage" in out.stdout.lower()
@@ -36,6 +36,8 @@ def test_help(script):
     ("steady_transition.py", "--dv", "inf"),
     ("hover.py", "--duration", "-5"),
     ("validate_table1.py", "--bogus"),
+    ("reconstruct.py", "--popsize", "0"),
+    ("reconstruct.py", "--docs", "/proc/p1127-test"),
 ], ids=lambda a: " ".join(a))
 def test_bad_arguments_give_one_line_and_exit_2(args, tmp_path):
     out = _run(SCRIPTS / args[0], *args[1:], cwd=tmp_path)
