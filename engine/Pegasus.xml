@@ -20,15 +20,15 @@
   thesis holds RPM constant or sets it from the thrust needed).
  </documentation>
 
+ <!-- The hot stream's speed slope C5 and the air-flow slope C6 are declared by each
+      data set's aircraft file (aircraft/P1127/P1127.xml), before this system. -->
  <property value="6450.0">propulsion/pegasus/thrust-cold-ref-static-lbf</property>
  <property value="7500.0">propulsion/pegasus/thrust-hot-ref-static-lbf</property>
- <property value="2.374">propulsion/pegasus/thrust-hot-speed-slope-lbf_fps</property>
  <property value="95.0">propulsion/pegasus/rpm-ref-pct</property>
  <property value="0.45">propulsion/pegasus/rpm-span-zero-thrust</property>
  <property value="0.0">propulsion/pegasus/engine-offset-deg</property>
  <property value="315.0">propulsion/pegasus/airflow-zero-thrust-lbs_sec</property>
  <property value="370.0">propulsion/pegasus/airflow-ref-static-lbs_sec</property>
- <property value="0.0">propulsion/pegasus/airflow-speed-slope-lbs_sec_fps</property>
  <property value="200.0">propulsion/pegasus/intake-force-hover-lbf</property>
  <property value="90.0">propulsion/pegasus/intake-force-hover-nozzle-deg</property>
  <property value="32.174">propulsion/pegasus/g0-ft_sec2</property>

@@ -28,6 +28,8 @@ def _schema_for(path: Path) -> str:
         return "JSBSimScript.xsd"
     if "<system" in text:
         return "JSBSimSystem.xsd"
+    if "<aerodynamics" in text:
+        return "JSBSim.xsd"  # a section loaded by file: a global element of the aircraft schema
     return ""
 
 

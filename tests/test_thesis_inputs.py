@@ -47,6 +47,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 XML_FILES = {
     "aircraft": ROOT / "aircraft" / "P1127" / "P1127.xml",
+    "aerodynamics": ROOT / "aircraft" / "P1127" / "P1127-aerodynamics.xml",
     "engine": ROOT / "engine" / "Pegasus.xml",
     "fcs": ROOT / "systems" / "P1127-fcs.xml",
     "rcs": ROOT / "systems" / "P1127-rcs.xml",

@@ -59,6 +59,7 @@ STORED_COPY_TESTS = (
 PIN_TEST_FILE = "tests/test_thesis_inputs.py"
 
 AIRCRAFT = "aircraft/P1127/P1127.xml"
+AERO = "aircraft/P1127/P1127-aerodynamics.xml"
 NUM = r"([-+]?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)"
 
 
@@ -91,13 +92,13 @@ MUTATIONS = (
     Mutation("I_yy", "pitch inertia, <mass_balance><iyy>",
              (Edit(AIRCRAFT, rf'<iyy unit="SLUG\*FT2">\s*{NUM}\s*</iyy>'),)),
     Mutation("dCDmin", "Delta C_Dmin of the 50 deg flaps, aero/dcd-min-flaps50",
-             (Edit(AIRCRAFT, _prop("aero/dcd-min-flaps50")),)),
+             (Edit(AERO, _prop("aero/dcd-min-flaps50")),)),
     Mutation("a_T", "tail lift-curve slope, aero/a-t-per-rad",
-             (Edit(AIRCRAFT, _prop("aero/a-t-per-rad")),)),
+             (Edit(AERO, _prop("aero/a-t-per-rad")),)),
     Mutation("a_WB50", "wing-body lift-curve slope flaps 50, aero/a-wb-flaps50-per-rad",
-             (Edit(AIRCRAFT, _prop("aero/a-wb-flaps50-per-rad")),)),
+             (Edit(AERO, _prop("aero/a-wb-flaps50-per-rad")),)),
     Mutation("a_WB0", "wing-body lift-curve slope flaps up, aero/a-wb-flaps0-per-rad",
-             (Edit(AIRCRAFT, _prop("aero/a-wb-flaps0-per-rad")),)),
+             (Edit(AERO, _prop("aero/a-wb-flaps0-per-rad")),)),
     Mutation("tail_ac_x", "tail a.c. station h_T (both tail-lift forces)",
              (Edit(AIRCRAFT, _force_x("tail-lift-x")), Edit(AIRCRAFT, _force_x("tail-lift-z")))),
     Mutation("hot_nozzle_x", "hot-nozzle station h_T2 (both hot-nozzle forces)",

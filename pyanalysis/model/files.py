@@ -58,11 +58,13 @@ def xml_files(root: Path | str | None = None) -> list[Path]:
     Returns
     -------
     list of Path
-        The aircraft, its systems and the Pegasus system (``engine/``); not the
-        zero-power placeholder engine and thruster.
+        The aircraft (the independent data set) and its aerodynamics, its systems and
+        the Pegasus system (``engine/``); not the zero-power placeholder engine and
+        thruster.
     """
     root = _root(root)
     return sorted([root / "aircraft" / AIRCRAFT / f"{AIRCRAFT}.xml",
+                   root / "aircraft" / AIRCRAFT / f"{AIRCRAFT}-aerodynamics.xml",
                    *(root / "systems").glob("*.xml"),
                    *(p for p in (root / "engine").glob("*.xml") if not p.name.startswith("placeholder"))])
 
