@@ -143,3 +143,62 @@ def test_readme_reconstruction_block_is_current(data, page_text):
     block = text.split("<!-- reconstruction:begin -->\n")[1].split("<!-- reconstruction:end -->")[0].strip()
     assert block == readme_block(data, text=page_text), \
         "README.md's reconstruction block is stale: run scripts/reconstruct.py --page-only"
+
+
+def test_reconstructed_aircraft_is_current(data):
+    """Stored copy: aircraft/P1127-reconstructed/ is generated from the independent aircraft file
+    and the stored fit (scripts/reconstruct.py writes it)."""
+    from pyanalysis.identification.dataset import reconstructed_aircraft_xml
+    from pyanalysis.report.reconstruction_page import load_fit
+    src = (REPO_ROOT / "aircraft" / "P1127" / "P1127.xml").read_text()
+    want = reconstructed_aircraft_xml(src, data, load_fit()["readings"]["fortran"]["x"])
+    got = (REPO_ROOT / "aircraft" / "P1127-reconstructed" / "P1127-reconstructed.xml").read_text()
+    assert got == want, "aircraft/P1127-reconstructed is stale: run python scripts/reconstruct.py --page-only"
+    assert (REPO_ROOT / "aircraft" / "P1127-reconstructed" / "hover500.xml").read_text() == \
+        (REPO_ROOT / "aircraft" / "P1127" / "hover500.xml").read_text()
+    from pyanalysis.identification.dataset import reconstructed_script_xml
+    assert (REPO_ROOT / "scripts" / "accel_transition_reconstructed.xml").read_text() == \
+        reconstructed_script_xml((REPO_ROOT / "scripts" / "accel_transition.xml").read_text())
+
+
+def test_reconstructed_aircraft_shares_the_aerodynamics():
+    """The second aircraft loads the independent one's aerodynamics by file: no copy."""
+    text = (REPO_ROOT / "aircraft" / "P1127-reconstructed" / "P1127-reconstructed.xml").read_text()
+    assert '<aerodynamics file="../P1127/P1127-aerodynamics"/>' in text
+    assert "<function" not in text.split("<aerodynamics", 1)[1]
+
+
+def test_the_reconstructed_fdm_is_the_fitted_data_set(data):
+    """JSBSim's reconstructed aircraft carries the fit's numbers: its data read from the loaded
+    FDM equal the fit's parameters applied to the independent set, to the 6 figures written."""
+    from pyanalysis.model import aircraft_data, load_fdm
+    from pyanalysis.report.reconstruction_page import load_fit
+    rec = aircraft_data(load_fdm(dataset="reconstructed"))
+    want = apply(data, load_fit()["readings"]["fortran"]["x"])
+    for k in ("weight_lbf", "Iyy_slug_ft2", "x_cg_in", "z_ac_in"):
+        assert getattr(rec, k) == pytest.approx(getattr(want, k), rel=1e-5), k
+    for k in ("cold_nozzle", "hot_nozzle", "intake"):
+        assert rec.stations_in[k] == pytest.approx(want.stations_in[k], rel=1e-5, abs=1e-4), k
+    for p in ("propulsion/pegasus/thrust-hot-speed-slope-lbf_fps", "propulsion/pegasus/airflow-speed-slope-lbs_sec_fps"):
+        assert rec.prop(p) == pytest.approx(want.prop(p), rel=1e-5), p
+
+
+def test_outputs_name_their_data_set(tmp_path, capsys):
+    """accel_transition.py --dataset reconstructed writes the output contract, naming its data set."""
+    import pandas as pd
+
+    from pyanalysis.cli import accel_transition
+    assert accel_transition.main(["--dataset", "reconstructed", "--out", str(tmp_path), "--quiet",
+                                  "--no-figures"]) == 0
+    assert "data set: reconstructed" in capsys.readouterr().out
+    for name in ("timeseries.csv", "derivatives.csv", "roots.csv"):
+        assert "(reconstructed data set)" in (tmp_path / name).read_text().splitlines()[0], name
+        pd.read_csv(tmp_path / name, comment="#")
+    assert "(reconstructed data set)" in (tmp_path / "table1_comparison.md").read_text()
+
+
+def test_unknown_data_set_is_refused():
+    from pyanalysis.errors import ModelError
+    from pyanalysis.model import load_fdm
+    with pytest.raises(ModelError, match="unknown data set"):
+        load_fdm(dataset="guessed")

@@ -33,7 +33,8 @@ def _schema_for(path: Path) -> str:
     return ""
 
 
-MODEL_FILES = [*xml_files(), *sorted((REPO_ROOT / "scripts").glob("*.xml"))]
+MODEL_FILES = [*xml_files(), REPO_ROOT / "aircraft" / "P1127-reconstructed" / "P1127-reconstructed.xml",
+               *sorted((REPO_ROOT / "scripts").glob("*.xml"))]
 
 
 @pytest.mark.parametrize("path", MODEL_FILES, ids=lambda p: str(p.relative_to(REPO_ROOT)))
@@ -45,11 +46,12 @@ def test_xml_validates_against_jsbsim_schema(path, schema_dir):
     assert schema.validate(doc), f"{path.name} against {name}:\n{schema.error_log}"
 
 
-def test_loads_in_python_without_warnings():
+@pytest.mark.parametrize("aircraft", ["P1127", "P1127-reconstructed"])
+def test_loads_in_python_without_warnings(aircraft):
     # JSBSim's default debug level, so that every load message is printed.
     code = ("import jsbsim; f = jsbsim.FGFDMExec(%r); f.set_aircraft_path('aircraft');"
             "f.set_engine_path('engine'); f.set_systems_path('systems');"
-            "assert f.load_model('P1127'); f.run_ic(); print('LOADED')" % str(REPO_ROOT))
+            "assert f.load_model(%r); f.run_ic(); print('LOADED')" % (str(REPO_ROOT), aircraft))
     env = {k: v for k, v in os.environ.items() if k != "JSBSIM_DEBUG"}
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60)
     text = out.stdout + out.stderr

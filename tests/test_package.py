@@ -70,7 +70,9 @@ def test_a_wheel_carries_the_model_and_loads_outside_the_checkout(tmp_path):
                    "pyanalysis/model/jsbsim_root/systems/P1127-fcs.xml",
                    "pyanalysis/model/jsbsim_root/scripts/accel_transition.xml",
                    "pyanalysis/thesis/data/table1_hawker_siddeley.csv",
-                   "pyanalysis/identification/data/reconstructed.json"):
+                   "pyanalysis/identification/data/reconstructed.json",
+                   "pyanalysis/model/jsbsim_root/aircraft/P1127-reconstructed/P1127-reconstructed.xml",
+                   "pyanalysis/model/jsbsim_root/aircraft/P1127/P1127-aerodynamics.xml"):
         assert member in names, member
     site = tmp_path / "site"
     out = subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--target", str(site), str(wheel)],

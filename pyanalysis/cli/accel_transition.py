@@ -83,6 +83,9 @@ def parser() -> OneLineParser:
     ap.add_argument("--nozzle0", type=float, default=None,
                     help=f"start nozzle angle, deg, within the actuator's travel ({lo:g}-{hi:g}; "
                          "default: the hover angle, thrust vertical)")
+    ap.add_argument("--dataset", choices=["independent", "reconstructed"], default="independent",
+                    help="the P.1127 data set: the independent estimates (default) or the reconstruction "
+                         "from the thesis's reported transition (docs/reconstruction.md)")
     ap.add_argument("--no-figures", action="store_true", help="skip the figures")
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     return ap
@@ -121,7 +124,7 @@ def main(argv=None) -> int:
     # JSBSim's own linearizer, the cross-check, is 25 times the cost of the rest: it runs
     # in the background while the tables and figures are made; its roots join roots.csv.
     tr = fly_accelerating(rate_dps=args.rate, nozzle0_deg=args.nozzle0, progress=progress, fglin_above_kts=30.0,
-                          fglin_background=True)
+                          fglin_background=True, dataset=args.dataset)
 
     import pandas as pd
 
@@ -129,22 +132,27 @@ def main(argv=None) -> int:
                                  table1_markdown, write_csv)
 
     derivs = pd.concat([derivative_table(tr.points), hawker_siddeley_table(tr.points)], ignore_index=True)
-    write_csv(tr.timeseries, out / "timeseries.csv", TIMESERIES_UNITS, "P.1127 accelerating transition in JSBSim")
-    write_csv(derivs, out / "derivatives.csv", UNITS, "P.1127 accelerating transition: derivatives",
+    ds = f"P.1127 ({args.dataset} data set)"
+    write_csv(tr.timeseries, out / "timeseries.csv", TIMESERIES_UNITS, f"{ds} accelerating transition in JSBSim")
+    write_csv(derivs, out / "derivatives.csv", UNITS, f"{ds} accelerating transition: derivatives",
               notes=(HS_NOTE,))
-    (out / "table1_comparison.md").write_text(table1_markdown(derivs) + "\n")
+    (out / "table1_comparison.md").write_text(f"{ds}, JSBSim flown, beside Hawker Siddeley's Table I.\n\n"
+                                              + table1_markdown(derivs) + "\n")
     if not args.no_figures:
         progress("drawing figures")
-        from ..report.plots import transition_figures
-        transition_figures(tr.timeseries, derivs, None, out / "figures", transition="accelerating")
+        from ..report.plots import dataset_label, transition_figures
+        with dataset_label(args.dataset):
+            transition_figures(tr.timeseries, derivs, None, out / "figures", transition="accelerating")
     progress("FGLinearization cross-check")
     tr.cross_check.attach(tr.points)
     roots = root_table(tr.points)
-    write_csv(roots, out / "roots.csv", ROOT_UNITS, "P.1127 accelerating transition: roots about the CG")
+    write_csv(roots, out / "roots.csv", ROOT_UNITS, f"{ds} accelerating transition: roots about the CG")
     if not args.no_figures:
-        from ..report.plots import root_figures
-        root_figures(roots, out / "figures", transition="accelerating")  # with the cross-check's roots
+        from ..report.plots import dataset_label, root_figures
+        with dataset_label(args.dataset):
+            root_figures(roots, out / "figures", transition="accelerating")  # with the cross-check's roots
     progress.done()
+    print(f"data set: {args.dataset}")
     print(summary(tr, derivs, roots))
     print(f"wrote {out}/ (timeseries.csv, derivatives.csv, roots.csv, table1_comparison.md"
           f"{'' if args.no_figures else ', figures/'}) in {time.perf_counter() - t0:.1f} s")

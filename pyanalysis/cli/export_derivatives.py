@@ -37,6 +37,9 @@ def main(argv=None) -> int:
                     help="accelerating: nozzle rate, deg/s (thesis 3.5), as accel_transition.py accepts")
     ap.add_argument("--dv", type=positive("--dv"), default=10.0,
                     help="nonaccelerating: speed step, ft/s (thesis 10), 1 to 50")
+    ap.add_argument("--dataset", choices=["independent", "reconstructed"], default="independent",
+                    help="the P.1127 data set: the independent estimates (default) or the reconstruction "
+                         "from the thesis's reported transition (docs/reconstruction.md)")
     args = ap.parse_args(argv)
     from ..fdm.transitions import DV_RANGE_FPS, MAXIMUM_RATE_DPS, minimum_rate_dps
     limits = {"--dt": (args.dt, DT_RANGE_S, "s"), "--rate": (args.rate, (minimum_rate_dps(), MAXIMUM_RATE_DPS), "deg/s"),
@@ -54,10 +57,11 @@ def main(argv=None) -> int:
     from ..report.export import ROOT_UNITS, UNITS, derivative_table, root_table, write_csv
     from ..thesis.transitions import accelerating, nonaccelerating
 
-    d = aircraft_data(load_fdm())
+    d = aircraft_data(load_fdm(dataset=args.dataset))
     pts = (accelerating(d, rate_dps=args.rate, dt=args.dt) if args.transition == "accelerating"
            else nonaccelerating(d, dV_fps=args.dv))
-    title = f"P.1127 {args.transition} transition, closed-form derivatives (GAM/AE/68-11 Sec. IV)"
+    title = (f"P.1127 ({args.dataset} data set) {args.transition} transition, closed-form derivatives "
+             "(GAM/AE/68-11 Sec. IV)")
     write_csv(derivative_table(pts), args.out, UNITS, title)
     print(f"wrote {args.out} ({len(pts)} points)")
     if args.roots:

@@ -34,6 +34,9 @@ def main(argv=None) -> int:
                     help="flight time after the trim, s (default 30, at most 600)")
     ap.add_argument("--out", type=Path, default=Path("out/hover"),
                     help="output folder, created if needed (default out/hover)")
+    ap.add_argument("--dataset", choices=["independent", "reconstructed"], default="independent",
+                    help="the P.1127 data set: the independent estimates (default) or the reconstruction "
+                         "from the thesis's reported transition (docs/reconstruction.md)")
     args = ap.parse_args(argv)
     if args.duration > MAX_DURATION_S:
         ap.error(f"--duration {args.duration:g} s is above {MAX_DURATION_S:g} s")
@@ -48,7 +51,7 @@ def main(argv=None) -> int:
     from ..model import FlightState, apply_state, load_fdm, neutral_stick_in
     from ..report.export import write_csv
 
-    fdm = load_fdm()
+    fdm = load_fdm(dataset=args.dataset)
     hover = trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=hover_nozzle_deg(6.0), rpm_pct=92.0,
                                   stick_in=neutral_stick_in()))
     c = hover.controls
@@ -61,7 +64,7 @@ def main(argv=None) -> int:
         fdm.run()
         rows.append({k: fdm[p] for k, (p, _) in COLUMNS.items()})
     path = write_csv(pd.DataFrame(rows), out / "timeseries.csv", {k: u for k, (_, u) in COLUMNS.items()},
-                     "P.1127 hover at 500 ft with the attitude hold, JSBSim")
+                     f"P.1127 ({args.dataset} data set) hover at 500 ft with the attitude hold, JSBSim")
     print(f"after {args.duration:g} s: h = {fdm['position/h-sl-ft']:.1f} ft, "
           f"theta = {fdm['attitude/theta-deg']:.2f} deg; wrote {path}")
     return 0

@@ -74,6 +74,10 @@ def main(argv=None, default_docs: Path = Path("docs")) -> int:
         print(f"wrote {save_fit(results, settings)}")
     stored = load_fit()
     import numpy as np
+    aircraft = docs.parent / "aircraft" / "P1127" / "P1127.xml"
+    if aircraft.is_file():  # a checkout: write the reconstructed aircraft beside the independent one
+        from ..identification.dataset import write_reconstructed
+        print(f"wrote {write_reconstructed(docs.parent, d, stored['readings']['fortran']['x'])}")
     slices_figure(Problem(d), np.array(stored["readings"]["fortran"]["x"]),
                   docs / "figures" / "reconstruction_slices.png")
     (docs / "reconstruction.md").write_text(page(d, stored))

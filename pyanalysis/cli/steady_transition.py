@@ -38,6 +38,9 @@ def main(argv=None) -> int:
                     help=f"speed step, ft/s (10), within {dv_lo:g}-{dv_hi:g}")
     ap.add_argument("--alpha", type=float, default=6.0,
                     help="angle of attack, deg (6); within the linear lift range with flaps 50")
+    ap.add_argument("--dataset", choices=["independent", "reconstructed"], default="independent",
+                    help="the P.1127 data set: the independent estimates (default) or the reconstruction "
+                         "from the thesis's reported transition (docs/reconstruction.md)")
     ap.add_argument("--no-figures", action="store_true", help="skip the figures")
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     args = ap.parse_args(argv)
@@ -58,15 +61,15 @@ def main(argv=None) -> int:
 
     t0 = time.perf_counter()
     progress = Progress(PROG, enabled=not args.quiet)
-    tr = fly_steady(dV_fps=args.dv, alpha_deg=args.alpha, progress=progress)
+    tr = fly_steady(dV_fps=args.dv, alpha_deg=args.alpha, progress=progress, dataset=args.dataset)
     derivs = derivative_table(tr.points)
     roots = root_table(tr.points)
     units = dict(TIMESERIES_UNITS)
     units.update(t_s="s (empty: steady points)", trim_residual_max="largest |udot|, |wdot| "
                  "[ft/s^2] or |qdot| [rad/s^2] of the trim")
-    write_csv(tr.timeseries, out / "timeseries.csv", units, "P.1127 nonaccelerating transition trimmed in JSBSim")
-    write_csv(derivs, out / "derivatives.csv", UNITS, "P.1127 nonaccelerating transition: derivatives")
-    write_csv(roots, out / "roots.csv", ROOT_UNITS, "P.1127 nonaccelerating transition: roots about the CG")
+    write_csv(tr.timeseries, out / "timeseries.csv", units, f"P.1127 ({args.dataset} data set) nonaccelerating transition trimmed in JSBSim")
+    write_csv(derivs, out / "derivatives.csv", UNITS, f"P.1127 ({args.dataset} data set) nonaccelerating transition: derivatives")
+    write_csv(roots, out / "roots.csv", ROOT_UNITS, f"P.1127 ({args.dataset} data set) nonaccelerating transition: roots about the CG")
     # Table I is Hawker Siddeley's accelerating transition: beside this one's points at
     # the nearest speeds it compares two different flights (alpha 6 deg here).
     nearest = {float(v): min(tr.points, key=lambda p: abs(p.V_kts - v)) for v in pd.unique(
@@ -75,18 +78,20 @@ def main(argv=None) -> int:
     hs["point"] = [nearest[float(v)].point_id if abs(nearest[float(v)].V_kts - v) <= args.dv / KTS_TO_FPS else pd.NA
                    for v in hs.V_kts]
     (out / "table1_comparison.md").write_text(
-        "Hawker Siddeley's Table I is of the accelerating transition; the points here are the nonaccelerating "
+        f"P.1127 ({args.dataset} data set). Hawker Siddeley's Table I is of the accelerating transition; the points here are the nonaccelerating "
         f"transition's nearest speeds (within one speed step), at alpha {args.alpha:g} deg.\n\n"
         + table1_markdown(pd.concat([derivs, hs], ignore_index=True)) + "\n")
     if not args.no_figures:
         progress("drawing figures")
-        from ..report.plots import transition_figures
-        transition_figures(tr.timeseries, pd.concat([derivs, hs], ignore_index=True), roots, out / "figures",
-                           transition="nonaccelerating")
+        from ..report.plots import dataset_label, transition_figures
+        with dataset_label(args.dataset):
+            transition_figures(tr.timeseries, pd.concat([derivs, hs], ignore_index=True), roots, out / "figures",
+                               transition="nonaccelerating")
     progress.done()
     ts = tr.timeseries
     js = roots[roots.source == "jsbsim"]
     unstable = js[js.re > 0]
+    print(f"data set: {args.dataset}")
     print(f"wing-borne at {ts.V_kts.iloc[-1]:.1f} kt (nozzles {ts.nozzle_deg.iloc[-1]:.1f} deg, "
           f"{ts.rpm_pct.iloc[-1]:.1f} % RPM); {len(ts)} trims, largest residual {ts.trim_residual_max.max():.1e}")
     if len(unstable):

@@ -170,12 +170,15 @@ class Transition:
     cross_check : CrossCheck or None
         The FGLinearization cross-check running in the background, if asked for;
         ``cross_check.attach(points)`` collects it.
+    dataset : str
+        The data set flown (``independent`` or ``reconstructed``).
     """
 
     name: str
     timeseries: "pd.DataFrame"
     points: list = field(default_factory=list)
     cross_check: "CrossCheck | None" = None
+    dataset: str = "independent"
 
 
 def _snapshot(fdm) -> dict:
@@ -193,7 +196,7 @@ def _state_of(fdm) -> FlightState:
                        flaps=fdm["fcs/flap-cmd-norm"], downwash_schedule=int(round(fdm["aero/downwash-schedule"])))
 
 
-def fglinearization_eigenvalues(states: list, root: Path | str | None = None) -> list:
+def fglinearization_eigenvalues(states: list, root: Path | str | None = None, dataset: str = "independent") -> list:
     """JSBSim's own linearizer at each state: the eigenvalues [1/s] of FGLinearization's
     longitudinal block in body axes, with the downwash lag added
     (:func:`pyanalysis.fdm.fglinearization.jsbsim_longitudinal_A`), in a fresh FDM.
@@ -203,9 +206,11 @@ def fglinearization_eigenvalues(states: list, root: Path | str | None = None) ->
     states : list of FlightState
     root : path, optional
         JSBSim root; default the model shipped in the package.
+    dataset : {"independent", "reconstructed"}
+        The data set (:func:`pyanalysis.model.load_fdm`).
     """
     from .fglinearization import jsbsim_longitudinal_A
-    fdm = load_fdm(root)
+    fdm = load_fdm(root, dataset=dataset)
     out = []
     for state in states:
         A, _ = jsbsim_longitudinal_A(fdm, state, downwash_lag=True)
@@ -229,9 +234,12 @@ class CrossCheck:
         JSBSim root; default the model shipped in the package.
     background : bool
         Run in forked processes if the platform has ``fork`` and more than one core.
+    dataset : {"independent", "reconstructed"}
+        The data set (:func:`pyanalysis.model.load_fdm`).
     """
 
-    def __init__(self, states: dict, root: Path | str | None = None, background: bool = True):
+    def __init__(self, states: dict, root: Path | str | None = None, background: bool = True,
+                 dataset: str = "independent"):
         import multiprocessing as mp
         self.ids = list(states)
         states = [states[i] for i in self.ids]
@@ -243,9 +251,10 @@ class CrossCheck:
             # (tables, figures) shares the cores with them.
             n = min(cores, len(states))
             self._pool = ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("fork"))
-            self._futures = [self._pool.submit(fglinearization_eigenvalues, states[i::n], root) for i in range(n)]
+            self._futures = [self._pool.submit(fglinearization_eigenvalues, states[i::n], root, dataset)
+                             for i in range(n)]
         else:
-            self._eig = fglinearization_eigenvalues(states, root) if states else []
+            self._eig = fglinearization_eigenvalues(states, root, dataset) if states else []
 
     @classmethod
     def of_points(cls, points: list, above_kts: float = 30.0, **kw) -> "CrossCheck":
@@ -257,7 +266,7 @@ class CrossCheck:
         points : list of SamplePoint
         above_kts : float
         **kw
-            ``root``, ``background`` as for the class.
+            ``root``, ``background``, ``dataset`` as for the class.
         """
         return cls({p.point_id: p.state for p in points if p.V_kts > above_kts}, **kw)
 
@@ -354,7 +363,8 @@ def minimum_rate_dps(theta_deg: float = 6.0, nozzle0_deg: float | None = None) -
 def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct: float = 95.0,
                      theta_deg: float = 6.0, nozzle0_deg: float | None = None, every_kts: float = 10.0,
                      fglin_above_kts: float | None = 30.0, fglin_background: bool = False,
-                     progress: Progress | None = None, root: Path | str | None = None) -> Transition:
+                     progress: Progress | None = None, root: Path | str | None = None,
+                     dataset: str = "independent") -> Transition:
     """Fly the accelerating transition in JSBSim (``scripts/accel_transition.xml``).
 
     Parameters
@@ -382,6 +392,9 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
         Where to report progress.
     root : path, optional
         JSBSim root; default the model shipped in the package.
+    dataset : {"independent", "reconstructed"}
+        The data set flown (:func:`pyanalysis.model.load_fdm`): the script is flown with
+        that data set's aircraft.
 
     Returns
     -------
@@ -419,8 +432,14 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
         target = Path(scratch if out_dir is None else out_dir)
         target.mkdir(parents=True, exist_ok=True)
         fdm.set_output_path(str(target.resolve()))
-        if not fdm.load_script(str(root / "scripts" / "accel_transition.xml")):
-            raise ModelError("JSBSim could not load scripts/accel_transition.xml")
+        script = root / "scripts" / "accel_transition.xml"
+        if dataset != "independent":  # the same script with this data set's aircraft
+            from ..identification.dataset import aircraft_name
+            text = script.read_text().replace('<use aircraft="P1127"', f'<use aircraft="{aircraft_name(dataset)}"', 1)
+            script = Path(scratch) / f"accel_transition_{dataset}.xml"
+            script.write_text(text)
+        if not fdm.load_script(str(script)):
+            raise ModelError(f"JSBSim could not load {script.name}")
         if out_dir is None:
             fdm.disable_output()
         fdm["transition/nozzle-rate-dps"] = rate_dps
@@ -437,13 +456,13 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
         return fglin_above_kts is not None and state.V_fps / KTS_TO_FPS > fglin_above_kts
 
     # JSBSim's own linearizer, 25 times the cost of the rest, starts first.
-    cross_check = CrossCheck({i: s for i, (_, s) in enumerate(states) if checked(s)}, root) \
+    cross_check = CrossCheck({i: s for i, (_, s) in enumerate(states) if checked(s)}, root, dataset=dataset) \
         if fglin_background else None
     import pandas as pd
 
-    lin = load_fdm(root)
+    lin = load_fdm(root, dataset=dataset)
     d = aircraft_data(lin)
-    tr = Transition("accelerating", pd.DataFrame(rows), cross_check=cross_check)
+    tr = Transition("accelerating", pd.DataFrame(rows), cross_check=cross_check, dataset=dataset)
     for i, (target_kts, state) in enumerate(states):
         if progress:
             progress(f"linearizing {i + 1}/{len(states)} at {target_kts:.0f} kt")
@@ -511,7 +530,7 @@ V_max / 1 = 600 trims), at most 50 ft/s (about ten points over the transition)."
 
 def fly_steady(dV_fps: float = 10.0, alpha_deg: float = 6.0, h_ft: float = 500.0, fglin_above_kts: float = 30.0,
                progress: Progress | None = None, root: Path | str | None = None,
-               V_max_fps: float = 600.0) -> Transition:
+               V_max_fps: float = 600.0, dataset: str = "independent") -> Transition:
     """The nonaccelerating transition trimmed in JSBSim (thesis App. C).
 
     Level flight at ``alpha_deg``, V = 0, dV, 2 dV ... ft/s, trimmed for RPM, nozzle
@@ -533,6 +552,8 @@ def fly_steady(dV_fps: float = 10.0, alpha_deg: float = 6.0, h_ft: float = 500.0
         JSBSim root; default the model shipped in the package.
     V_max_fps : float
         Give up above this speed [ft/s] if the nozzles have not reached 0 deg.
+    dataset : {"independent", "reconstructed"}
+        The data set (:func:`pyanalysis.model.load_fdm`).
 
     Returns
     -------
@@ -546,11 +567,11 @@ def fly_steady(dV_fps: float = 10.0, alpha_deg: float = 6.0, h_ft: float = 500.0
     lo, hi = DV_RANGE_FPS
     if not lo <= dV_fps <= hi:
         raise ModelError(f"speed step must be within {lo:g} to {hi:g} ft/s, got {dV_fps:g} ft/s")
-    fdm = load_fdm(root)
+    fdm = load_fdm(root, dataset=dataset)
     d = aircraft_data(fdm)
     import pandas as pd
 
-    tr = Transition("nonaccelerating", pd.DataFrame())
+    tr = Transition("nonaccelerating", pd.DataFrame(), dataset=dataset)
     guess = dict(rpm_pct=90.0, nozzle_deg=hover_nozzle_deg(alpha_deg), stick_in=neutral_stick_in())
     rows, nozzles, speeds = [], [], []
 

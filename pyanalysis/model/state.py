@@ -83,7 +83,7 @@ class FlightState:
         return float(np.arctan2(self.w_fps, self.u_fps)) if self.V_fps > 0 else 0.0
 
 
-def load_fdm(root: Path | str | None = None, dt: float = 1.0 / 120.0):
+def load_fdm(root: Path | str | None = None, dt: float = 1.0 / 120.0, dataset: str = "independent"):
     """Load the P.1127 into a new, silent JSBSim executive.
 
     Parameters
@@ -93,6 +93,10 @@ def load_fdm(root: Path | str | None = None, dt: float = 1.0 / 120.0):
         default the model shipped in the package (:func:`jsbsim_root`).
     dt : float
         Integration time step [s].
+    dataset : {"independent", "reconstructed"}
+        Which data set of the P.1127: the independent estimates (aircraft ``P1127``,
+        docs/data-provenance.md) or the reconstruction from the thesis's reported
+        transition (``P1127-reconstructed``, docs/reconstruction.md).
 
     Returns
     -------
@@ -101,14 +105,16 @@ def load_fdm(root: Path | str | None = None, dt: float = 1.0 / 120.0):
     os.environ.setdefault("JSBSIM_DEBUG", "0")
     import jsbsim
 
+    from ..identification.dataset import aircraft_name
+    aircraft = aircraft_name(dataset)
     root = jsbsim_root() if root is None else Path(root)
     fdm = jsbsim.FGFDMExec(str(root))
     fdm.set_debug_level(0)
     fdm.set_aircraft_path("aircraft")
     fdm.set_engine_path("engine")
     fdm.set_systems_path("systems")
-    if not fdm.load_model(AIRCRAFT):
-        raise ModelError(f"JSBSim could not load {AIRCRAFT} from {root}")
+    if not fdm.load_model(aircraft):
+        raise ModelError(f"JSBSim could not load {aircraft} from {root}")
     fdm.set_dt(dt)
     # Mass properties (CG, inertia) exist only once the model has run.
     apply_state(fdm, FlightState())

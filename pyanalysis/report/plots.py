@@ -40,6 +40,8 @@ inside :func:`matplotlib.rc_context`, and closes every figure it opens.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import functools
 from pathlib import Path
 from typing import Iterable, Sequence
@@ -58,6 +60,7 @@ from matplotlib.transforms import ScaledTranslation  # noqa: E402
 from ..derivatives import DERIVATIVES, UNITS  # noqa: E402
 
 __all__ = [
+    "dataset_label",
     "TRANSITIONS",
     "PERFORMANCE_REQUIRED",
     "DERIVATIVE_REQUIRED",
@@ -212,6 +215,25 @@ _NOTE = dict(fontsize="x-small", color="0.3",
              bbox=dict(facecolor="white", alpha=0.8, edgecolor="none", pad=1.0))
 
 
+_DATASET = contextvars.ContextVar("dataset", default=None)
+
+
+@contextlib.contextmanager
+def dataset_label(dataset: str | None):
+    """Name the data set (``independent``, ``reconstructed``) in the titles of the figures
+    drawn inside the ``with`` block.
+
+    Parameters
+    ----------
+    dataset : str or None
+    """
+    token = _DATASET.set(dataset)
+    try:
+        yield
+    finally:
+        _DATASET.reset(token)
+
+
 def _styled(func):
     """Run ``func`` inside :func:`matplotlib.rc_context` with the module's style."""
     @functools.wraps(func)
@@ -291,6 +313,8 @@ def thesis_caption(transition: str, group: str, key) -> str:
 def _figure_caption(transition: str, group: str) -> str:
     """The title of a figure: the transition, what is plotted, the thesis figures."""
     lead = f"{_check_transition(transition).capitalize()} transition"
+    if _DATASET.get():
+        lead += f" ({_DATASET.get()} data set)"
     if group == "performance":
         if transition == "accelerating":
             return f"{lead}: performance (cf. thesis Figs. 15, 17, 18)"

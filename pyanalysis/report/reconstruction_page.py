@@ -303,10 +303,13 @@ nozzle angle of the Appendix B port at that speed), Hawker Siddeley / independen
 
 {chr(10).join(n_rows)}
 
-## Not yet done
+## As a JSBSim data set
 
-The reconstructed set is not yet a JSBSim data set: the FDM (`load_fdm`, the
-scripts, the `jsbsim` CLI) flies the independent one. Until it is, the
-comparisons above are the thesis's programs' (the closed form and the ports),
-not the flown transition's.
+`scripts/reconstruct.py` also writes the aircraft `P1127-reconstructed`
+(`aircraft/P1127-reconstructed/`, generated from the independent aircraft file
+with these numbers; the aerodynamics are the independent file's, loaded by
+reference) and `scripts/accel_transition_reconstructed.xml`. Select it with
+`load_fdm(dataset="reconstructed")` or `--dataset reconstructed`. The
+comparisons above are the thesis's programs' (the closed form and the ports);
+the flown transitions of both data sets are the scripts' outputs.
 """
