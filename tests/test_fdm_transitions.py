@@ -176,17 +176,31 @@ def test_linear_model_follows_nonlinear_response(lfdm, level, V):
     assert np.max(np.abs(lin[:, 2] - q)) <= 0.05 * np.max(np.abs(q))
 
 
-def test_readme_table1_is_current(accelerating):
-    """The README's comparison with Table I is generated from the flown transition's
-    derivatives (pyanalysis.report.export.table1_markdown): it must match the model as it is."""
+def _readme_block(marker):
+    text = (REPO_ROOT / "README.md").read_text()
+    return text.split(f"<!-- {marker}:begin -->\n")[1].split(f"<!-- {marker}:end -->")[0].strip()
+
+
+def _table1_md(tr):
     import pandas as pd
 
     from pyanalysis.report.export import derivative_table, hawker_siddeley_table, table1_markdown
-    derivs = pd.concat([derivative_table(accelerating.points), hawker_siddeley_table(accelerating.points)],
-                       ignore_index=True)
-    text = (REPO_ROOT / "README.md").read_text()
-    block = text.split("<!-- table1:begin -->\n")[1].split("<!-- table1:end -->")[0].strip()
-    assert block == table1_markdown(derivs), "README.md's Table I comparison is stale: run scripts/accel_transition.py"
+    return table1_markdown(pd.concat([derivative_table(tr.points), hawker_siddeley_table(tr.points)],
+                                     ignore_index=True))
+
+
+def test_readme_table1_is_current(accelerating):
+    """Stored copy: the README's comparison with Table I is generated from the flown transition's
+    derivatives (pyanalysis.report.export.table1_markdown): it must match the model as it is."""
+    assert _readme_block("table1") == _table1_md(accelerating), \
+        "README.md's Table I comparison is stale: run scripts/accel_transition.py"
+
+
+def test_readme_table1_of_the_reconstructed_data_set_is_current():
+    """Stored copy: the same comparison flown with the reconstructed data set."""
+    tr = fly_accelerating(fglin_above_kts=None, dataset="reconstructed")
+    assert _readme_block("table1-reconstructed") == _table1_md(tr), \
+        "README.md's reconstructed Table I comparison is stale: run scripts/accel_transition.py --dataset reconstructed"
 
 
 # JSBSim's own comparison with Table I: the FDM linearized along the flown transition at

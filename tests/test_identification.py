@@ -202,3 +202,13 @@ def test_unknown_data_set_is_refused():
     from pyanalysis.model import load_fdm
     with pytest.raises(ModelError, match="unknown data set"):
         load_fdm(dataset="guessed")
+
+
+def test_the_30kt_real_root_target_skips_points_without_one(data):
+    """The fastest real divergence below 30 kt is found even when some of those points have
+    none (a NaN there once hid every other point: min() with NaN first returns NaN)."""
+    from pyanalysis.identification.targets import evaluate_targets
+    pts = accelerating(data)
+    t = next(i for i, x in enumerate(TARGETS) if x.name.startswith("30 kt"))
+    want = min(m.t_double_s for p in pts if 0 < p.V_kts < 30 for m in p.modes if m.re > 0 and m.is_real)
+    assert evaluate_targets(pts)[t] == pytest.approx(want)

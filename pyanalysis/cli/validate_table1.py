@@ -29,7 +29,7 @@ def main(argv=None, default_out: Path = Path("docs/validation.md")) -> int:
     from ..model import aircraft_data, load_fdm
     from ..report.validation_page import page
 
-    args.out.write_text(page(aircraft_data(load_fdm())))
+    args.out.write_text(page(aircraft_data(load_fdm()), aircraft_data(load_fdm(dataset="reconstructed"))))
     print(f"wrote {args.out}")
     return 0
 

@@ -191,7 +191,8 @@ _TARGETS = [
     # 30 kts ... 1.65 sec": the fastest real divergence before the airfoils fly.
     ("30 kt: unstable real root, time to double", 1.65, 0.005, "s", 1231,
      "a time to double amplitude of 1.65 sec",
-     lambda pts, end: min((_unstable_real_t2(p) for p in pts if 0 < p.V_kts < 30.0), default=math.nan)),
+     lambda pts, end: min((t for p in pts if 0 < p.V_kts < 30.0 if math.isfinite(t := _unstable_real_t2(p))),
+                          default=math.nan)),
     ("worst oscillation near 110 kt, time to double", 2.5, 0.05, "s", 1235,
      "The stability is at its worst at 110 kts when the time to double amplitude is 2.5",
      lambda pts, end: _worst_oscillation(pts)[0].t_double_s if _worst_oscillation(pts)[0] else math.nan),

@@ -34,12 +34,16 @@ def misses(d, cf=None):
     return out, t, cf
 
 
-def page(d) -> str:
+def page(d, d_reconstructed=None) -> str:
     """docs/validation.md, every number computed from the model and Table I.
 
     Parameters
     ----------
     d : AircraftData
+        The independent data set (the page's subject).
+    d_reconstructed : AircraftData, optional
+        The reconstructed data set (docs/reconstruction.md); if given, the page ends
+        with its Table I comparison and Section VI roots beside the independent ones.
     """
     # The Table I comparison and the sensitivity runs are computed once and shared.
     cf = closed_form_at_table1(d)
@@ -181,4 +185,35 @@ independent places it.
   the lift term outweighs the drag-slope and tail terms. Section VI: X_w
   "cannot be considered very accurate but the affect on the stability is
   slight".
+""" + ("" if d_reconstructed is None else _reconstructed_section(d_reconstructed))
+
+
+def _reconstructed_section(d) -> str:
+    """The reconstructed data set's Table I comparison and Section VI roots."""
+    cf = closed_form_at_table1(d)
+    main, others, _, _ = report(d, cf, sens=_no_sensitivity())
+    roots = section_vi_roots(d)
+    return f"""
+## The reconstructed data set
+
+The same comparisons with the reconstructed data set (`docs/reconstruction.md`:
+the lost inputs identified from the thesis's accelerating transition; Table I
+and the nonaccelerating transition held out of that fit).
+
+### X_u, Z_w, M_q against the 20 % target (body axes at the a.c.)
+
+{main}
+
+### The other derivatives (body axes at the a.c.)
+
+{others}
+
+### Stability roots against Section VI
+
+{roots}
 """
+
+
+def _no_sensitivity():
+    import pandas as pd
+    return pd.DataFrame({"Xu": [0.0]}, index=["(not computed)"])
