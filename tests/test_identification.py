@@ -212,3 +212,16 @@ def test_the_30kt_real_root_target_skips_points_without_one(data):
     t = next(i for i, x in enumerate(TARGETS) if x.name.startswith("30 kt"))
     want = min(m.t_double_s for p in pts if 0 < p.V_kts < 30 for m in p.modes if m.re > 0 and m.is_real)
     assert evaluate_targets(pts)[t] == pytest.approx(want)
+
+
+def test_steady_transition_with_the_reconstructed_data_set(tmp_path, capsys):
+    """steady_transition.py --dataset reconstructed writes the output contract, naming its data set."""
+    import pandas as pd
+
+    from pyanalysis.cli import steady_transition
+    assert steady_transition.main(["--dataset", "reconstructed", "--out", str(tmp_path), "--dv", "50", "--quiet",
+                                   "--no-figures"]) == 0
+    assert "data set: reconstructed" in capsys.readouterr().out
+    for name in ("timeseries.csv", "derivatives.csv", "roots.csv"):
+        assert "(reconstructed data set)" in (tmp_path / name).read_text().splitlines()[0], name
+        assert len(pd.read_csv(tmp_path / name, comment="#"))

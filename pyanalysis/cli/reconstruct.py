@@ -71,6 +71,12 @@ def main(argv=None, default_docs: Path = Path("docs")) -> int:
         print(f"pinned only ({', '.join(pinned)}): cost {restricted.cost:.4g}, {time.perf_counter() - t0:.0f} s")
         settings["pinned_only"] = {"free": list(pinned), "x": [float(v) for v in restricted.x],
                                    "cost": float(restricted.cost)}
+        from ..identification.fit import cost_profiles
+        t0 = time.perf_counter()
+        profiles = cost_profiles(main_fit.problem, main_fit.x)
+        settings["profiles"] = {k: [[float(v) for v in vals], [float(c) for c in costs]]
+                                for k, (vals, costs) in profiles.items()}
+        print(f"cost profiles: {time.perf_counter() - t0:.0f} s")
         print(f"wrote {save_fit(results, settings)}")
     stored = load_fit()
     import numpy as np
@@ -79,7 +85,7 @@ def main(argv=None, default_docs: Path = Path("docs")) -> int:
         from ..identification.dataset import write_reconstructed
         print(f"wrote {write_reconstructed(docs.parent, d, stored['readings']['fortran']['x'])}")
     slices_figure(Problem(d), np.array(stored["readings"]["fortran"]["x"]),
-                  docs / "figures" / "reconstruction_slices.png")
+                  docs / "figures" / "reconstruction_slices.png", stored["settings"].get("profiles"))
     (docs / "reconstruction.md").write_text(page(d, stored))
     readme = docs.parent / "README.md"
     if readme.is_file() and "<!-- reconstruction:begin -->" in readme.read_text():

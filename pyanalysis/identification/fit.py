@@ -24,7 +24,8 @@ from ..thesis.transitions import accelerating
 from .parameters import PARAMETERS, apply, from_unit, independent_values, to_unit
 from .targets import TARGETS, evaluate_targets
 
-__all__ = ["MISSING_PENALTY", "Problem", "FitResult", "fit", "identifiability", "cost_slices", "bound_conflicts"]
+__all__ = ["MISSING_PENALTY", "Problem", "FitResult", "fit", "identifiability", "cost_slices", "cost_profiles",
+           "bound_conflicts", "opposing_targets"]
 
 MISSING_PENALTY = 30.0
 """The residual [tolerances] of a target the port does not have at all (no unstable
@@ -309,4 +310,85 @@ def bound_conflicts(problem: Problem, x, ident: dict | None = None, top: int = 3
         pull = r * ident["jacobian"][:, k] * s
         order = [i for i in np.argsort(pull) if pull[i] < 0][:top]
         out[name] = (side, [TARGETS[i].name for i in order])
+    return out
+
+
+def cost_profiles(problem: Problem, x, n: int = 9, max_nfev: int = 60) -> dict:
+    """The cost across each free parameter's bounds, the others re-optimized at each point.
+
+    Each point is a bounded least-squares polish (``scipy.optimize.least_squares``) of
+    the other free parameters from the optimum, the parameter held; a local profile,
+    since the objective is not smooth.
+
+    Parameters
+    ----------
+    problem : Problem
+    x : array_like
+        The optimum, all parameters in their units.
+    n : int
+        Points across each parameter's bounds.
+    max_nfev : int
+        Evaluations allowed per point.
+
+    Returns
+    -------
+    dict
+        name -> (values [parameter units], costs).
+    """
+    from scipy.optimize import least_squares
+
+    z = to_unit(np.asarray(x, dtype=float))[problem._index]
+    out = {}
+    for k, name in enumerate(problem.free):
+        others = [i for i in range(len(z)) if i != k]
+        grid = np.linspace(0.0, 1.0, n)
+        costs = []
+        for g in grid:
+            def res(zo, g=g):
+                zz = z.copy()
+                zz[k] = g
+                zz[others] = zo
+                return problem.residuals(zz)
+            sol = least_squares(res, z[others], bounds=(0.0, 1.0), diff_step=1e-2, max_nfev=max_nfev)
+            costs.append(min(float(sol.cost), 0.5 * float(res(z[others]) @ res(z[others]))))
+        p = PARAMETERS[problem._index[k]]
+        out[name] = (p.lower + grid * (p.upper - p.lower), np.array(costs))
+    return out
+
+
+def opposing_targets(problem: Problem, x, ident: dict | None = None, top: int = 2) -> dict:
+    """For each target not met at ``x``, the targets that pull the parameters against it.
+
+    At an interior optimum the pulls of the residuals balance (J^T r = 0): target i's
+    pull on the parameters is g_i = r_i J_i (its row of the weighted Jacobian); the
+    targets j whose g_j points most against g_i are why i cannot be met together with them.
+
+    Parameters
+    ----------
+    problem : Problem
+    x : array_like
+        All parameters, in their units.
+    ident : dict, optional
+        :func:`identifiability` at ``x`` (computed if not given).
+    top : int
+        How many opposing targets to name.
+
+    Returns
+    -------
+    dict
+        target name -> [opposing target names], for the targets missed by more than
+        their tolerance.
+    """
+    x = np.asarray(x, dtype=float)
+    ident = identifiability(problem, x) if ident is None else ident
+    r = problem.residuals(to_unit(x)[problem._index])
+    J = ident["jacobian"] * np.array([PARAMETERS[i].upper - PARAMETERS[i].lower for i in problem._index])
+    g = r[:, None] * J
+    out = {}
+    for i, t in enumerate(TARGETS):
+        if abs(r[i]) <= 1.0 or not np.any(g[i]):
+            continue
+        dots = g @ g[i]
+        order = [j for j in np.argsort(dots) if dots[j] < 0 and j != i][:top]
+        out[t.name] = [TARGETS[j].name for j in order]
     return out

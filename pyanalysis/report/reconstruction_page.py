@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..identification.fit import Problem, bound_conflicts, cost_slices, identifiability
+from ..identification.fit import Problem, bound_conflicts, cost_slices, identifiability, opposing_targets
 from ..identification.parameters import PARAMETERS, apply, independent_values
 from ..identification.targets import TARGETS
 from .validation import closed_form_at_table1, load_table1, section_vi_rows
@@ -62,8 +62,9 @@ def _fmt(v, digits=4):
     return "n/a" if not np.isfinite(v) else f"{v:.{digits}g}"
 
 
-def slices_figure(problem: Problem, x, path: Path) -> Path:
-    """The cost across each parameter's bounds, the others at the optimum (a PNG).
+def slices_figure(problem: Problem, x, path: Path, profiles: dict | None = None) -> Path:
+    """The cost across each parameter's bounds: the others held at the optimum (slices) and,
+    if given, the others re-optimized (profiles) (a PNG).
 
     Parameters
     ----------
@@ -71,6 +72,8 @@ def slices_figure(problem: Problem, x, path: Path) -> Path:
     x : array_like
         The optimum, all parameters in their units.
     path : Path
+    profiles : dict, optional
+        name -> (values, costs), as stored by the reconstruct command.
     """
     import matplotlib
     matplotlib.use("Agg")
@@ -84,7 +87,9 @@ def slices_figure(problem: Problem, x, path: Path) -> Path:
     names = [p.name for p in PARAMETERS]
     for ax, (name, (values, costs)) in zip(axes.flat, sl.items()):
         p = PARAMETERS[names.index(name)]
-        ax.semilogy(values, costs, "o-", ms=3)
+        ax.semilogy(values, costs, "o--", ms=3, lw=0.8, color="0.5", label="slice (others held)")
+        if profiles and name in profiles:
+            ax.semilogy(*profiles[name], "o-", ms=3, color="C0", label="profile (others re-optimized)")
         ax.axvline(x[names.index(name)], color="C3", lw=0.8, label="optimum")
         ax.axvline(independent_values(problem.d)[names.index(name)], color="0.5", lw=0.8, ls="--",
                    label="independent")
@@ -96,8 +101,8 @@ def slices_figure(problem: Problem, x, path: Path) -> Path:
         ax.set_visible(False)
     axes.flat[0].legend(fontsize="x-small")
     axes.flat[0].set_ylabel("cost (tolerance units)", fontsize="x-small")
-    fig.suptitle("Reconstruction: cost across each parameter's bounds, the others at the optimum "
-                 "(slices, not re-optimized profiles)", fontsize="small")
+    fig.suptitle("Reconstruction: cost across each parameter's bounds, the others held at the optimum "
+                 "(slices) or re-optimized (profiles)", fontsize="small")
     fig.subplots_adjust(left=0.07, right=0.98, bottom=0.12, top=0.86, wspace=0.35, hspace=0.6)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=100)
@@ -215,8 +220,19 @@ def page(d, stored: dict | None = None) -> str:
 
     not_met = [t.name for t, r in zip(TARGETS, r_rec) if abs(r) > 1.0]
     conflicts = bound_conflicts(problem, x_rec, ident)
+    opposed = opposing_targets(problem, x_rec, ident)
+    o_rows = [f"- **{name}** against {', '.join(others) or 'no single target'}." for name, others in opposed.items()]
     c_rows = [f"- **{name}** at its {side} bound, pulled past it by: {', '.join(ts) or 'none'}."
               for name, (side, ts) in conflicts.items()]
+    prof = stored["settings"].get("profiles") or {}
+    lower = [(name, vals[int(np.argmin(costs))], min(costs)) for name, (vals, costs) in prof.items()
+             if min(costs) < main["cost"] * (1 - 1e-6)]
+    prof_txt = ("The profiles stay at or above the optimum's cost: no lower cost was found along them."
+                if not lower else
+                "The profiles find lower costs than the stored optimum's " + f"{main['cost']:.4g}: "
+                + "; ".join(f"{c:.4g} at {name} = {v:.4g}" for name, v, c in lower)
+                + ". The global search stopped short of the best set (its seeds end apart as well): the "
+                "reconstruction is an improvement on the independent set, not yet a converged optimum.")
     po = stored["settings"].get("pinned_only")
     po_txt = "" if po is None else (
         f"Refitted with only the individually pinned parameters free ({', '.join(po['free'])}), the others at "
@@ -271,10 +287,13 @@ parameter is flagged not pinned when its marginal 1-sigma (from (J^T J)^-1, the
 residuals in tolerances) exceeds a quarter of its bounds' width: the targets
 then trade it against the parameters it is correlated with, and do not fix it on
 their own. At a bound the local Jacobian is one-sided, so the figure matters
-more there: the cost across each parameter's bounds with the others held at the
-optimum.
+more there: the cost across each parameter's bounds, with the others held at
+the optimum (slices, grey) and re-optimized by a local least-squares polish at
+each point (profiles, blue).
 
 ![cost slices](figures/reconstruction_slices.png)
+
+{prof_txt}
 
 {po_txt}
 
@@ -285,6 +304,14 @@ them (the strongest first) say where the thesis's aircraft, or the thesis's
 model of it, differs from what the bounds allow:
 
 {chr(10).join(c_rows) or "None: the optimum is inside every bound."}
+
+## Why the targets not met cannot be met together
+
+At the optimum the targets' pulls on the parameters balance. For each target
+missed by more than its tolerance, the targets that pull the parameters most
+against it (the residuals' gradients pointing most opposite) are:
+
+{chr(10).join(o_rows) or "Every target is met."}
 
 ## The other reading of the end of the transition (E31)
 
