@@ -59,7 +59,7 @@
   <location name="AERORP" unit="IN">
    <x> 68.0 </x>
    <y> 0 </y>
-   <z> 10.8778 </z>
+   <z> 16.8291 </z>
   </location>
   <location name="EYEPOINT" unit="IN">
    <x> -80.0 </x>
@@ -82,15 +82,15 @@
    alpha 4.8 deg near 100 kt); I_yy from a radius of gyration of 0.36 L/2; CG at
    0.12 MAC, the middle of the thesis's 0.095-0.145 MAC range.
   </documentation>
-  <ixx unit="SLUG*FT2"> 4086.71 </ixx>
-  <iyy unit="SLUG*FT2"> 25049.6 </iyy>
-  <izz unit="SLUG*FT2"> 29136.3 </izz>
+  <ixx unit="SLUG*FT2"> 4087.5 </ixx>
+  <iyy unit="SLUG*FT2"> 26101.3 </iyy>
+  <izz unit="SLUG*FT2"> 30188.8 </izz>
   <ixy unit="SLUG*FT2"> 0 </ixy>
   <ixz unit="SLUG*FT2"> 0 </ixz>
   <iyz unit="SLUG*FT2"> 0 </iyz>
-  <emptywt unit="LBS"> 12895 </emptywt>
+  <emptywt unit="LBS"> 12897.4 </emptywt>
   <location name="CG" unit="IN">
-   <x> 63.9153 </x>
+   <x> 64.306 </x>
    <y> 0 </y>
    <z> 0 </z>
   </location>
@@ -98,7 +98,7 @@
    <description>Zero by default. Set inertia/pointmass-weight-lbs[0] and
     inertia/pointmass-location-X-inches[0] to move the CG or change the weight.</description>
    <weight unit="LBS"> 0.0 </weight>
-   <location unit="IN"> <x> 63.9153 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> 64.306 </x> <y> 0 </y> <z> 0 </z> </location>
   </pointmass>
  </mass_balance>
 
@@ -174,7 +174,7 @@
      <cos><property>propulsion/pegasus/thrust-angle-rad</property></cos>
     </product>
    </function>
-   <location unit="IN"> <x> 40.133 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> 40.4782 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 1 </x> <y> 0 </y> <z> 0 </z> </direction>
   </force>
   <force name="cold-nozzle-z" frame="BODY">
@@ -185,7 +185,7 @@
      <sin><property>propulsion/pegasus/thrust-angle-rad</property></sin>
     </product>
    </function>
-   <location unit="IN"> <x> 40.133 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> 40.4782 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 0 </x> <y> 0 </y> <z> -1 </z> </direction>
   </force>
 
@@ -198,7 +198,7 @@
      <cos><property>propulsion/pegasus/thrust-angle-rad</property></cos>
     </product>
    </function>
-   <location unit="IN"> <x> 80.359 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> 80.5969 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 1 </x> <y> 0 </y> <z> 0 </z> </direction>
   </force>
   <force name="hot-nozzle-z" frame="BODY">
@@ -209,7 +209,7 @@
      <sin><property>propulsion/pegasus/thrust-angle-rad</property></sin>
     </product>
    </function>
-   <location unit="IN"> <x> 80.359 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> 80.5969 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 0 </x> <y> 0 </y> <z> -1 </z> </direction>
   </force>
 
@@ -223,7 +223,7 @@
      <property>velocities/u-aero-fps</property>
     </product>
    </function>
-   <location unit="IN"> <x> -86.4254 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> -93.2317 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 1 </x> <y> 0 </y> <z> 0 </z> </direction>
   </force>
   <force name="intake-momentum-z" frame="BODY">
@@ -235,7 +235,7 @@
      <property>velocities/w-aero-fps</property>
     </product>
    </function>
-   <location unit="IN"> <x> -86.4254 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> -93.2317 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 0 </x> <y> 0 </y> <z> 1 </z> </direction>
   </force>
   <!-- Jet-induced intake force F_I: acts down the local vertical (thesis resolves it with theta_0) -->
@@ -244,7 +244,7 @@
     <description>F_I, jet-interference force at the intake, downward (thesis Sec. III, F_I)</description>
     <property>propulsion/pegasus/intake-force-lbf</property>
    </function>
-   <location unit="IN"> <x> -86.4254 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> -93.2317 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 0 </x> <y> 0 </y> <z> 1 </z> </direction>
   </force>
 
@@ -313,8 +313,8 @@
    engine/Pegasus.xml reads them: the hot stream's thrust-speed slope C5 and App. B's
    lost air-flow slope C6. The reconstructed data set declares its own.
   </documentation>
-  <property value="2.34974">propulsion/pegasus/thrust-hot-speed-slope-lbf_fps</property>
-  <property value="0.0924913">propulsion/pegasus/airflow-speed-slope-lbs_sec_fps</property>
+  <property value="2.38316">propulsion/pegasus/thrust-hot-speed-slope-lbf_fps</property>
+  <property value="0.11">propulsion/pegasus/airflow-speed-slope-lbs_sec_fps</property>
  </system>
  <system file="P1127-attitude-hold"/>
  <system file="P1127-fcs"/>

@@ -71,9 +71,18 @@ def main(argv=None, default_docs: Path = Path("docs")) -> int:
         print(f"pinned only ({', '.join(pinned)}): cost {restricted.cost:.4g}, {time.perf_counter() - t0:.0f} s")
         settings["pinned_only"] = {"free": list(pinned), "x": [float(v) for v in restricted.x],
                                    "cost": float(restricted.cost)}
-        from ..identification.fit import cost_profiles
+        from ..identification.fit import cost_profiles, refine
         t0 = time.perf_counter()
         profiles = cost_profiles(main_fit.problem, main_fit.x)
+        # A profile that finds a lower cost than the optimum means the global search stopped
+        # short: polish all parameters from the best profile point, and profile again.
+        for _ in range(2):
+            better = refine(main_fit, profiles)
+            if better is None:
+                break
+            results["fortran"] = main_fit = better
+            print(f"refined from a profile point: cost {main_fit.cost:.4g}")
+            profiles = cost_profiles(main_fit.problem, main_fit.x)
         settings["profiles"] = {k: [[float(v) for v in vals], [float(c) for c in costs]]
                                 for k, (vals, costs) in profiles.items()}
         print(f"cost profiles: {time.perf_counter() - t0:.0f} s")

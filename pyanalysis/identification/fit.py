@@ -24,7 +24,7 @@ from ..thesis.transitions import accelerating
 from .parameters import PARAMETERS, apply, from_unit, independent_values, to_unit
 from .targets import TARGETS, evaluate_targets
 
-__all__ = ["MISSING_PENALTY", "Problem", "FitResult", "fit", "identifiability", "cost_slices", "cost_profiles",
+__all__ = ["MISSING_PENALTY", "Problem", "FitResult", "fit", "refine", "identifiability", "cost_slices", "cost_profiles",
            "bound_conflicts", "opposing_targets"]
 
 MISSING_PENALTY = 30.0
@@ -392,3 +392,53 @@ def opposing_targets(problem: Problem, x, ident: dict | None = None, top: int = 
         order = [j for j in np.argsort(dots) if dots[j] < 0 and j != i][:top]
         out[t.name] = [TARGETS[j].name for j in order]
     return out
+
+
+def refine(result: FitResult, profiles: dict, max_nfev: int = 400) -> FitResult | None:
+    """Polish all free parameters from the lowest point of the cost profiles, if it is below
+    the optimum: the global search stopped short there.
+
+    Parameters
+    ----------
+    result : FitResult
+    profiles : dict
+        :func:`cost_profiles` at ``result.x``.
+    max_nfev : int
+        Evaluations allowed the polish.
+
+    Returns
+    -------
+    FitResult or None
+        The refined result (the seeds' optima kept, the refined one added as the best), or
+        None if no profile point is below the optimum or the polish does not improve on it.
+    """
+    from scipy.optimize import least_squares
+
+    problem = result.problem
+    best = min(((name, vals[int(np.argmin(c))], float(np.min(c))) for name, (vals, c) in profiles.items()),
+               key=lambda t: t[2])
+    if best[2] >= result.cost * (1 - 1e-6):
+        return None
+    name, value, _ = best
+    k = problem.free.index(name)
+    z = to_unit(result.x)[problem._index]
+    lo, hi = PARAMETERS[problem._index[k]].lower, PARAMETERS[problem._index[k]].upper
+    z[k] = (value - lo) / (hi - lo)
+    others = [i for i in range(len(z)) if i != k]
+
+    def res(zo):
+        zz = z.copy()
+        zz[others] = zo
+        return problem.residuals(zz)
+
+    z[others] = least_squares(res, z[others], bounds=(0.0, 1.0), diff_step=1e-2, max_nfev=60).x
+    sol = least_squares(problem.residuals, z, bounds=(0.0, 1.0), diff_step=1e-2, max_nfev=max_nfev)
+    zb = sol.x if problem.cost(sol.x) < problem.cost(z) else z
+    cost = problem.cost(zb)
+    if cost >= result.cost:
+        return None
+    x = problem.full(zb)
+    return FitResult(problem=problem, seeds=result.seeds + ["refined"], optima=result.optima + [x],
+                     costs=result.costs + [cost], x=x, cost=cost, residuals=problem.residuals(zb),
+                     quantities=problem.quantities(zb), independent_cost=result.independent_cost,
+                     evaluations=result.evaluations + int(sol.nfev))
