@@ -307,3 +307,14 @@ def test_constant_derivative_is_not_plotted_as_noise(closing):
     lo, hi = dict(zip(DERIVATIVES, fig.axes))["Zwdot"].get_ylim()
     assert 0.5 * (lo + hi) == pytest.approx(-2e-3)
     assert hi - lo == pytest.approx(2 * 1e-3)        # half-range: a tenth of the value, at least 1e-3
+
+
+def test_figure_titles_name_the_data_set(closing):
+    """Inside dataset_label the figure titles name the data set (every output names its own)."""
+    with plots.dataset_label("reconstructed"):
+        fig = plots._performance_figure(_timeseries(), "accelerating")
+    closing(fig)
+    assert "(reconstructed data set)" in fig._suptitle.get_text()
+    fig2 = plots._performance_figure(_timeseries(), "accelerating")
+    closing(fig2)
+    assert "data set" not in fig2._suptitle.get_text()
