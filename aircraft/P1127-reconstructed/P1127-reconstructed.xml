@@ -75,12 +75,9 @@
 
  <mass_balance>
   <documentation>
-   Constant weight through the transition, as the thesis assumes
-   ("The weight is assumed to be constant", Appendix B). Weight, inertia and
-   CG are estimates (docs/data-provenance.md): W reconstructed from the
-   thesis's reported accelerating transition (alpha -5 deg at 30 kt, maximum
-   alpha 4.8 deg near 100 kt); I_yy from a radius of gyration of 0.36 L/2; CG at
-   0.12 MAC, the middle of the thesis's 0.095-0.145 MAC range.
+   The reconstructed data set (docs/reconstruction.md): weight, I_yy (through the
+   pitch radius of gyration), CG, and with them I_xx and I_zz, identified from the
+   thesis's reported accelerating transition; constant weight, as the thesis assumes.
   </documentation>
   <ixx unit="SLUG*FT2"> 4087.5 </ixx>
   <iyy unit="SLUG*FT2"> 26101.3 </iyy>

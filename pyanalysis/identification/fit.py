@@ -276,7 +276,7 @@ def cost_slices(problem: Problem, x, n: int = 9) -> dict:
     return out
 
 
-def bound_conflicts(problem: Problem, x, ident: dict | None = None, top: int = 3) -> dict:
+def bound_conflicts(problem: Problem, x, ident: dict | None = None, top: int = 3, near: float = 1e-3) -> dict:
     """For each free parameter at a bound, the targets that pull it past the bound.
 
     A target pulls a parameter outward when its residual would shrink if the parameter
@@ -292,6 +292,8 @@ def bound_conflicts(problem: Problem, x, ident: dict | None = None, top: int = 3
         :func:`identifiability` at ``x`` (computed if not given).
     top : int
         How many targets to name per parameter, the strongest pull first.
+    near : float
+        A parameter within this fraction of its bounds' width from a bound is at it.
 
     Returns
     -------
@@ -304,7 +306,7 @@ def bound_conflicts(problem: Problem, x, ident: dict | None = None, top: int = 3
     r = problem.residuals(z)
     out = {}
     for k, name in enumerate(problem.free):
-        if 1e-3 < z[k] < 1.0 - 1e-3:
+        if near < z[k] < 1.0 - near:
             continue
         side, s = ("upper", 1.0) if z[k] >= 0.5 else ("lower", -1.0)
         pull = r * ident["jacobian"][:, k] * s

@@ -21,9 +21,11 @@ transition (Appendix C): they are held out for validation
 
 "The completion of the transition" is read, by default, as the Fortran's last
 printed point (docs/errata.md E31): the program stops when the nozzle angle,
-decremented, falls below 0.1 rad, so its last point has the nozzles at 7 deg,
-at 22 s ("completed in about 23 seconds", 23 points from 0 to 22 s). The other
-reading, the nozzles at 0 deg, is ``end="nozzles_zero"``.
+decremented, falls below 0.1 rad (``IF(DELJ.LT.0.1) GO TO 70``), so its last
+point has the nozzles at 7 deg, at 22 s. The text's "completed in about 23
+seconds" lies between the two readings and settles neither; Sec. III's "until
+the nozzle angle reaches zero" speaks for the other, the nozzles at 0 deg
+(``end="nozzles_zero"``), which is fitted and reported beside.
 """
 
 from __future__ import annotations

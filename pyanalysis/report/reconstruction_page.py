@@ -19,6 +19,9 @@ from ..identification.parameters import PARAMETERS, apply, independent_values
 from ..identification.targets import TARGETS
 from .validation import closed_form_at_table1, load_table1, section_vi_rows
 
+NEAR_BOUND = 0.02
+"""A parameter within this fraction of its bounds' width from a bound counts as at it."""
+
 __all__ = ["FIT_FILE", "load_fit", "save_fit", "page", "readme_block", "slices_figure"]
 
 FIT_FILE = "reconstructed.json"
@@ -163,12 +166,13 @@ def page(d, stored: dict | None = None) -> str:
         t_rows.append(f"| {t.name} ({t.line}) | {t.value:g} {t.unit} | {t.tolerance:g} | {_fmt(qi)} | {_fmt(qr)} | "
                       f"{rr:+.1f}{flag} |")
 
-    p_rows = ["| parameter | bounds | independent | reconstructed | 1-sigma | pinned | optima of the seeds |",
-              "|---|---|---|---|---|---|---|"]
+    labels = [f"seed {s}" if not isinstance(s, str) else s for s in main["seeds"]]
+    p_rows = ["| parameter | bounds | independent | reconstructed | 1-sigma | pinned | optima (" + ", ".join(labels)
+              + ") |", "|---|---|---|---|---|---|---|"]
     names = [p.name for p in PARAMETERS]
     for k, p in enumerate(PARAMETERS):
-        at_bound = (abs(x_rec[k] - p.lower) < 1e-3 * (p.upper - p.lower) or
-                    abs(x_rec[k] - p.upper) < 1e-3 * (p.upper - p.lower))
+        at_bound = (abs(x_rec[k] - p.lower) < NEAR_BOUND * (p.upper - p.lower) or
+                    abs(x_rec[k] - p.upper) < NEAR_BOUND * (p.upper - p.lower))
         seeds = ", ".join(_fmt(o[k]) for o in main["optima"])
         p_rows.append(f"| {p.name} [{p.unit}] | {p.lower:g} to {p.upper:g} | {_fmt(x_ind[k])} | {_fmt(x_rec[k])}"
                       f"{' (at a bound)' if at_bound else ''} | {_fmt(ident['sigma'][k], 2)} | "
@@ -211,7 +215,8 @@ def page(d, stored: dict | None = None) -> str:
         return float(np.sqrt(np.mean(e[1:] ** 2))) if k == "Mq" else float(np.sqrt(np.mean(e ** 2)))
 
     summary = ", ".join(f"{k} {rms_rel(cf_ind, k, col):.0%} -> {rms_rel(cf_rec, k, col):.0%}"
-                        for k, col in (("Xu", "Xu_b"), ("Zw", "Zw_b"), ("Mq", "Mq_w"), ("Mu", "Mu_b")))
+                        for k, col in (("Xu", "Xu_b"), ("Zw", "Zw_b"), ("Mq", "Mq_w"), ("Mu", "Mu_b"),
+                                       ("Mw", "Mw_b")))
     non_ind = {a: c for a, b, c in section_vi_rows(d, ("nonaccelerating",))}
     non_rec = {a: c for a, b, c in section_vi_rows(d_rec, ("nonaccelerating",))}
     thesis_non = {a: b for a, b, c in section_vi_rows(d, ("nonaccelerating",))}
@@ -219,7 +224,8 @@ def page(d, stored: dict | None = None) -> str:
     n_rows += [f"| {a} | {thesis_non[a]} | {non_ind[a]} | {non_rec[a]} |" for a in thesis_non]
 
     not_met = [t.name for t, r in zip(TARGETS, r_rec) if abs(r) > 1.0]
-    conflicts = bound_conflicts(problem, x_rec, ident)
+    conflicts = bound_conflicts(problem, x_rec, ident, near=NEAR_BOUND)
+    met_ind, met_rec = int(np.sum(np.abs(r_ind) <= 1.0)), int(np.sum(np.abs(r_rec) <= 1.0))
     opposed = opposing_targets(problem, x_rec, ident)
     o_rows = [f"- **{name}** against {', '.join(others) or 'no single target'}." for name, others in opposed.items()]
     c_rows = [f"- **{name}** at its {side} bound, pulled past it by: {', '.join(ts) or 'none'}."
@@ -255,7 +261,9 @@ the thesis's number, over a tolerance that reflects how the thesis states it
 (half a unit of the last printed digit; one unit for "about"). The search:
 differential evolution from seeds {settings['seeds']} (population {settings['popsize']} x
 {len(PARAMETERS)}, {settings['maxiter']} generations), each optimum polished by bounded least
-squares. "The completion of the transition" is read as the Fortran's last
+squares; where a cost profile then finds a lower cost, a refinement polishes all
+parameters from that point (the optima marked "refined": the best comes from
+one, not from the global search). "The completion of the transition" is read as the Fortran's last
 printed point (nozzles at 7 deg, 22 s; `docs/errata.md` E31); the other reading
 is reported below.
 
@@ -268,6 +276,15 @@ Cost (half the sum of squared residuals): independent {0.5 * float(r_ind @ r_ind
 reconstructed {main['cost']:.4g}.
 
 {chr(10).join(t_rows)}
+
+Met within their tolerance: {met_ind} of {len(TARGETS)} by the independent set, {met_rec} by the
+reconstructed one. The cost falls mostly through the stability targets, whose
+stated precision (0.005 s on "1.65 sec", 0.05 s on "2.5 sec") is far finer than
+the 1 s port resolves; the performance targets (the end and maximum alpha, the
+minimum climb) are met less well than by the independent set. Two pairs of
+targets are one constraint each, since the attitude is held (gamma = 6 deg -
+alpha): the end alpha and the end climb angle, and the speeds of the maximum
+alpha and of the minimum climb angle.
 
 Not met within their tolerance together: {", ".join(not_met) or "none"}.
 
@@ -289,7 +306,9 @@ then trade it against the parameters it is correlated with, and do not fix it on
 their own. At a bound the local Jacobian is one-sided, so the figure matters
 more there: the cost across each parameter's bounds, with the others held at
 the optimum (slices, grey) and re-optimized by a local least-squares polish at
-each point (profiles, blue).
+each point (profiles, blue). Where a profile has cliffs (the weight's: the 30 kt
+root jumps as a 1 s sample crosses 30 kt) the local 1-sigma measures the cliff,
+not an uncertainty.
 
 ![cost slices](figures/reconstruction_slices.png)
 
@@ -322,7 +341,9 @@ against it (the residuals' gradients pointing most opposite) are:
 The closed form at each Table I row (body axes at the wing-body a.c.; the
 nozzle angle of the Appendix B port at that speed), Hawker Siddeley / independent
 / reconstructed. RMS relative error, independent -> reconstructed: {summary}
-(M_q over 75-200 kt; 50 kt's -0.96 is an OCR error).
+(M_q over 75-200 kt; 50 kt's -0.96 is an OCR error. M_w over every row: its
+150 kt entry, -0.0007, is near zero, and the reconstruction has its sign
+reversed there, which weighs heavily in a relative error).
 
 {chr(10).join(h_rows)}
 
