@@ -59,7 +59,7 @@
   <location name="AERORP" unit="IN">
    <x> 68.0 </x>
    <y> 0 </y>
-   <z> 16.8291 </z>
+   <z> 31.0997 </z>
   </location>
   <location name="EYEPOINT" unit="IN">
    <x> -80.0 </x>
@@ -79,15 +79,15 @@
    pitch radius of gyration), CG, and with them I_xx and I_zz, identified from the
    thesis's reported accelerating transition; constant weight, as the thesis assumes.
   </documentation>
-  <ixx unit="SLUG*FT2"> 4087.5 </ixx>
-  <iyy unit="SLUG*FT2"> 26101.3 </iyy>
-  <izz unit="SLUG*FT2"> 30188.8 </izz>
+  <ixx unit="SLUG*FT2"> 4132.89 </ixx>
+  <iyy unit="SLUG*FT2"> 21151.3 </iyy>
+  <izz unit="SLUG*FT2"> 25284.2 </izz>
   <ixy unit="SLUG*FT2"> 0 </ixy>
   <ixz unit="SLUG*FT2"> 0 </ixz>
   <iyz unit="SLUG*FT2"> 0 </iyz>
-  <emptywt unit="LBS"> 12897.4 </emptywt>
+  <emptywt unit="LBS"> 13040.7 </emptywt>
   <location name="CG" unit="IN">
-   <x> 64.306 </x>
+   <x> 64.3496 </x>
    <y> 0 </y>
    <z> 0 </z>
   </location>
@@ -95,7 +95,7 @@
    <description>Zero by default. Set inertia/pointmass-weight-lbs[0] and
     inertia/pointmass-location-X-inches[0] to move the CG or change the weight.</description>
    <weight unit="LBS"> 0.0 </weight>
-   <location unit="IN"> <x> 64.306 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> 64.3496 </x> <y> 0 </y> <z> 0 </z> </location>
   </pointmass>
  </mass_balance>
 
@@ -171,7 +171,7 @@
      <cos><property>propulsion/pegasus/thrust-angle-rad</property></cos>
     </product>
    </function>
-   <location unit="IN"> <x> 40.4782 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> 40.488 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 1 </x> <y> 0 </y> <z> 0 </z> </direction>
   </force>
   <force name="cold-nozzle-z" frame="BODY">
@@ -182,7 +182,7 @@
      <sin><property>propulsion/pegasus/thrust-angle-rad</property></sin>
     </product>
    </function>
-   <location unit="IN"> <x> 40.4782 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> 40.488 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 0 </x> <y> 0 </y> <z> -1 </z> </direction>
   </force>
 
@@ -195,7 +195,7 @@
      <cos><property>propulsion/pegasus/thrust-angle-rad</property></cos>
     </product>
    </function>
-   <location unit="IN"> <x> 80.5969 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> 80.488 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 1 </x> <y> 0 </y> <z> 0 </z> </direction>
   </force>
   <force name="hot-nozzle-z" frame="BODY">
@@ -206,7 +206,7 @@
      <sin><property>propulsion/pegasus/thrust-angle-rad</property></sin>
     </product>
    </function>
-   <location unit="IN"> <x> 80.5969 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> 80.488 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 0 </x> <y> 0 </y> <z> -1 </z> </direction>
   </force>
 
@@ -220,7 +220,7 @@
      <property>velocities/u-aero-fps</property>
     </product>
    </function>
-   <location unit="IN"> <x> -93.2317 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> -100 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 1 </x> <y> 0 </y> <z> 0 </z> </direction>
   </force>
   <force name="intake-momentum-z" frame="BODY">
@@ -232,7 +232,7 @@
      <property>velocities/w-aero-fps</property>
     </product>
    </function>
-   <location unit="IN"> <x> -93.2317 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> -100 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 0 </x> <y> 0 </y> <z> 1 </z> </direction>
   </force>
   <!-- Jet-induced intake force F_I: acts down the local vertical (thesis resolves it with theta_0) -->
@@ -241,7 +241,7 @@
     <description>F_I, jet-interference force at the intake, downward (thesis Sec. III, F_I)</description>
     <property>propulsion/pegasus/intake-force-lbf</property>
    </function>
-   <location unit="IN"> <x> -93.2317 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> -100 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 0 </x> <y> 0 </y> <z> 1 </z> </direction>
   </force>
 
@@ -310,7 +310,7 @@
    engine/Pegasus.xml reads them: the hot stream's thrust-speed slope C5 and App. B's
    lost air-flow slope C6. The reconstructed data set declares its own.
   </documentation>
-  <property value="2.38316">propulsion/pegasus/thrust-hot-speed-slope-lbf_fps</property>
+  <property value="2.42">propulsion/pegasus/thrust-hot-speed-slope-lbf_fps</property>
   <property value="0.11">propulsion/pegasus/airflow-speed-slope-lbs_sec_fps</property>
  </system>
  <system file="P1127-attitude-hold"/>

@@ -9,7 +9,18 @@ thesis states it:
 * "about" or "approximately": one unit of the last digit ("about 55 sec": 5 s;
   "approximately 100 kts": 10 kt);
 * a speed at which something happens, read from the port's 1 s steps: no finer
-  than half the port's speed step there (about 7 kt near 110 kt).
+  than half the port's speed step there (about 7 kt near 110 kt);
+* a root stated at a speed ("1.65 sec" at about 30 kt, "2.5 sec" at 110 kt, the
+  period "21.8 sec"): no finer than half the change of that root between the
+  port's samples around the speed, which the 1 s steps cannot resolve below
+  (about 0.5 s for the real root near 30 kt, 1 s for the oscillation near
+  110 kt, 1 s for its period); the coarser of the rules wins.
+
+With the attitude held at 6 deg the climb angle is 6 deg less alpha exactly, so
+the thesis's end climb angle, minimum climb angle and its speed are the same
+constraints as the end alpha, the maximum alpha and its speed, and are not
+typed again (the thesis's 4.8 + 1 deg is 0.2 deg short of 6: a rounding of its
+own).
 
 Each target has an extractor that reads the same quantity from the port of the
 thesis's Appendix B program (a list of
@@ -134,7 +145,12 @@ def _unstable_real_t2(p):
     return min(t) if t else math.nan
 
 
-def _worst_oscillation(points, lo=60.0, hi=135.0):
+def _speed_at_nozzle(points, nozzle_deg):
+    noz = np.array([p.nozzle_deg for p in points])[::-1]  # nozzle angle falls with time
+    return float(np.interp(nozzle_deg, noz, _V(points)[::-1]))
+
+
+def _worst_oscillation(points, lo=30.0, hi=135.0):
     cands = [(m, p) for p in points if lo <= p.V_kts <= hi for m in p.modes if m.re > 0 and not m.is_real]
     return min(cands, key=lambda c: c[0].t_double_s) if cands else (None, None)
 
@@ -166,16 +182,12 @@ _TARGETS = [
      lambda pts, end: _mach(end_point(pts, end))),
     ("end alpha", 2.0, 0.05, "deg", 1167, "the calculated α 2.0",
      lambda pts, end: end_point(pts, end).alpha_deg),
-    ("end climb angle", 4.0, 0.05, "deg", 1167, "the calculated was 4.0",
-     lambda pts, end: end_point(pts, end).gamma_deg),
     ("maximum alpha", 4.8, 0.05, "deg", 1167, "the calculated values only 4.8",
      lambda pts, end: max(p.alpha_deg for p in _flying(pts))),
     ("speed of the maximum alpha", 100.0, 10.0, "kt", 1167, "were at approximately 100 kts",
      lambda pts, end: _argmax(pts, lambda p: p.alpha_deg).V_kts),
-    ("minimum climb angle", 1.0, 0.5, "deg", 1167, "the calculated values only 4.8° and 1°",
-     lambda pts, end: min(p.gamma_deg for p in _flying(pts))),
-    ("speed of the minimum climb angle", 100.0, 10.0, "kt", 1167, "were at approximately 100 kts",
-     lambda pts, end: _argmax(pts, lambda p: -p.gamma_deg).V_kts),
+    ("speed at a nozzle angle of 30 deg", 110.0, 7.0, "kt", 1217, "$\\delta_j = 30^\\circ$ or $V = 110$ kts",
+     lambda pts, end: _speed_at_nozzle(pts, 30.0)),
     ("alpha at 30 kt", -5.0, 0.5, "deg", 1205, "At a velocity of 30 kts, the angle of attack is -5°",
      lambda pts, end: _at_speed(pts, 30.0, "alpha_deg")),
     ("nozzle angle at 30 kt", 55.0, 0.5, "deg", 1205, "the nozzle angle is 55°",
@@ -191,16 +203,16 @@ _TARGETS = [
      lambda pts, end: _hover(pts, "unstable oscillatory")),
     # "As the airspeed increased to 30 kts the one positive real root increases ... At about
     # 30 kts ... 1.65 sec": the fastest real divergence before the airfoils fly.
-    ("30 kt: unstable real root, time to double", 1.65, 0.005, "s", 1231,
+    ("30 kt: unstable real root, time to double", 1.65, 0.25, "s", 1231,
      "a time to double amplitude of 1.65 sec",
      lambda pts, end: min((t for p in pts if 0 < p.V_kts < 30.0 if math.isfinite(t := _unstable_real_t2(p))),
                           default=math.nan)),
-    ("worst oscillation near 110 kt, time to double", 2.5, 0.05, "s", 1235,
+    ("worst oscillation near 110 kt, time to double", 2.5, 0.5, "s", 1235,
      "The stability is at its worst at 110 kts when the time to double amplitude is 2.5",
      lambda pts, end: _worst_oscillation(pts)[0].t_double_s if _worst_oscillation(pts)[0] else math.nan),
     ("speed of the worst oscillation", 110.0, 7.0, "kt", 1235, "The stability is at its worst at 110 kts",
      lambda pts, end: _worst_oscillation(pts)[1].V_kts if _worst_oscillation(pts)[1] else math.nan),
-    ("period of the worst oscillation", 21.8, 0.05, "s", 1235, "The period of the oscillation is 21.8 sec",
+    ("period of the worst oscillation", 21.8, 0.5, "s", 1235, "The period of the oscillation is 21.8 sec",
      lambda pts, end: _worst_oscillation(pts)[0].period_s if _worst_oscillation(pts)[0] else math.nan),
     ("every root stable from", 135.0, 7.0, "kt", 1237, "becoming completely stable at about 135 kts",
      lambda pts, end: _stable_from(pts)),

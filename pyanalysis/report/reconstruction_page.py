@@ -226,6 +226,12 @@ def page(d, stored: dict | None = None) -> str:
     not_met = [t.name for t, r in zip(TARGETS, r_rec) if abs(r) > 1.0]
     conflicts = bound_conflicts(problem, x_rec, ident, near=NEAR_BOUND)
     met_ind, met_rec = int(np.sum(np.abs(r_ind) <= 1.0)), int(np.sum(np.abs(r_rec) <= 1.0))
+
+    def top(r, n=3):
+        share = r**2 / float(r @ r)
+        return ", ".join(f"{TARGETS[i].name} ({share[i]:.0%})" for i in np.argsort(-share)[:n])
+
+    top_ind, top_rec = top(r_ind), top(r_rec)
     opposed = opposing_targets(problem, x_rec, ident)
     o_rows = [f"- **{name}** against {', '.join(others) or 'no single target'}." for name, others in opposed.items()]
     c_rows = [f"- **{name}** at its {side} bound, pulled past it by: {', '.join(ts) or 'none'}."
@@ -278,13 +284,8 @@ reconstructed {main['cost']:.4g}.
 {chr(10).join(t_rows)}
 
 Met within their tolerance: {met_ind} of {len(TARGETS)} by the independent set, {met_rec} by the
-reconstructed one. The cost falls mostly through the stability targets, whose
-stated precision (0.005 s on "1.65 sec", 0.05 s on "2.5 sec") is far finer than
-the 1 s port resolves; the performance targets (the end and maximum alpha, the
-minimum climb) are met less well than by the independent set. Two pairs of
-targets are one constraint each, since the attitude is held (gamma = 6 deg -
-alpha): the end alpha and the end climb angle, and the speeds of the maximum
-alpha and of the minimum climb angle.
+reconstructed one. The largest terms of the independent set's cost:
+{top_ind}; of the reconstructed set's: {top_rec}.
 
 Not met within their tolerance together: {", ".join(not_met) or "none"}.
 
