@@ -18,6 +18,7 @@ the same state, and the roots of both about the CG are found
 
 from __future__ import annotations
 
+import functools
 import os
 import sys
 import tempfile
@@ -313,6 +314,7 @@ def _linearize_point(fdm, d: AircraftData, state: FlightState, point_id: int, ta
     return SamplePoint(point_id=point_id, target_kts=target_kts, state=state, derivs=derivs, roots=rts, fglin=eig)
 
 
+@functools.lru_cache(maxsize=None)
 def script_end_s(root: Path | str | None = None) -> float:
     """End time [s] of ``scripts/accel_transition.xml``'s run: the longest transition it
     flies (it stops earlier, when the nozzles reach 0 deg).

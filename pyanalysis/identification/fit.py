@@ -99,7 +99,16 @@ class Problem:
         z : array_like
             Free parameters in [0, 1].
         """
-        q = self.quantities(z)
+        return self.residuals_of(self.quantities(z))
+
+    def residuals_of(self, q) -> np.ndarray:
+        """The residuals of already computed quantities (:meth:`quantities`).
+
+        Parameters
+        ----------
+        q : array_like
+            The targets' quantities, :data:`TARGETS` order.
+        """
         values = [t.value for t in TARGETS] if self.values is None else self.values
         r = np.array([(v - value) / t.tolerance for v, value, t in zip(q, values, TARGETS)])
         return np.where(np.isfinite(r), r, MISSING_PENALTY)
@@ -191,8 +200,9 @@ def fit(problem: Problem, seeds=(1, 2, 3), popsize: int = 6, maxiter: int = 25, 
         costs.append(problem.cost(z))
     best = int(np.argmin(costs))
     zb = to_unit(optima[best])[problem._index]
+    qb = problem.quantities(zb)
     return FitResult(problem=problem, seeds=list(seeds), optima=optima, costs=costs, x=optima[best],
-                     cost=costs[best], residuals=problem.residuals(zb), quantities=problem.quantities(zb),
+                     cost=costs[best], residuals=problem.residuals_of(qb), quantities=qb,
                      independent_cost=problem.cost(problem.z0()), evaluations=evaluations)
 
 
@@ -247,7 +257,7 @@ def cost_slices(problem: Problem, x, n: int = 9) -> dict:
     """The cost across each free parameter's bounds, the others held at ``x``.
 
     Slices, not profiles: the other parameters are not re-optimized at each point
-    (a profile would cost a fit per point).
+    (:func:`cost_profiles` does that).
 
     Parameters
     ----------
@@ -262,18 +272,7 @@ def cost_slices(problem: Problem, x, n: int = 9) -> dict:
     dict
         name -> (values [parameter units], costs).
     """
-    z = to_unit(np.asarray(x, dtype=float))[problem._index]
-    out = {}
-    for k, name in enumerate(problem.free):
-        grid = np.linspace(0.0, 1.0, n)
-        costs = []
-        for g in grid:
-            zz = z.copy()
-            zz[k] = g
-            costs.append(problem.cost(zz))
-        p = PARAMETERS[problem._index[k]]
-        out[name] = (p.lower + grid * (p.upper - p.lower), np.array(costs))
-    return out
+    return cost_profiles(problem, x, n, max_nfev=0)
 
 
 def bound_conflicts(problem: Problem, x, ident: dict | None = None, top: int = 3, near: float = 1e-3) -> dict:
@@ -330,7 +329,7 @@ def cost_profiles(problem: Problem, x, n: int = 9, max_nfev: int = 60) -> dict:
     n : int
         Points across each parameter's bounds.
     max_nfev : int
-        Evaluations allowed per point.
+        Evaluations allowed per point; 0 holds the others (:func:`cost_slices`).
 
     Returns
     -------
@@ -351,8 +350,13 @@ def cost_profiles(problem: Problem, x, n: int = 9, max_nfev: int = 60) -> dict:
                 zz[k] = g
                 zz[others] = zo
                 return problem.residuals(zz)
+            r0 = res(z[others])
+            held = 0.5 * float(r0 @ r0)
+            if max_nfev == 0 or not others:
+                costs.append(held)
+                continue
             sol = least_squares(res, z[others], bounds=(0.0, 1.0), diff_step=1e-2, max_nfev=max_nfev)
-            costs.append(min(float(sol.cost), 0.5 * float(res(z[others]) @ res(z[others]))))
+            costs.append(min(float(sol.cost), held))
         p = PARAMETERS[problem._index[k]]
         out[name] = (p.lower + grid * (p.upper - p.lower), np.array(costs))
     return out
@@ -440,7 +444,8 @@ def refine(result: FitResult, profiles: dict, max_nfev: int = 400) -> FitResult 
     if cost >= result.cost:
         return None
     x = problem.full(zb)
+    qb = problem.quantities(zb)
     return FitResult(problem=problem, seeds=result.seeds + ["refined"], optima=result.optima + [x],
-                     costs=result.costs + [cost], x=x, cost=cost, residuals=problem.residuals(zb),
-                     quantities=problem.quantities(zb), independent_cost=result.independent_cost,
+                     costs=result.costs + [cost], x=x, cost=cost, residuals=problem.residuals_of(qb),
+                     quantities=qb, independent_cost=result.independent_cost,
                      evaluations=result.evaluations + int(sol.nfev))

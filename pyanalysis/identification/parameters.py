@@ -13,9 +13,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..model import AircraftData
+from ..model import AircraftData, nozzles_from_hover_balance, with_pitch_radius_of_gyration
 
-__all__ = ["Parameter", "PARAMETERS", "apply", "independent_values", "nozzles_from_hover_balance",
+__all__ = ["Parameter", "PARAMETERS", "apply", "independent_values",
            "to_unit", "from_unit"]
 
 
@@ -73,27 +73,6 @@ _C5 = "propulsion/pegasus/thrust-hot-speed-slope-lbf_fps"
 _C6 = "propulsion/pegasus/airflow-speed-slope-lbs_sec_fps"
 
 
-def nozzles_from_hover_balance(d: AircraftData, spacing_in: float) -> AircraftData:
-    """The nozzles placed as docs/data-provenance.md places them.
-
-    The hover moment balance at 95 % RPM with the nozzles vertical and the puffers at
-    zero, T1 (h - h_T1) + T2 (h - h_T2) = F_I (h - x_intake), with h_T2 = h_T1 + spacing.
-
-    Parameters
-    ----------
-    d : AircraftData
-    spacing_in : float
-        h_T2 - h_T1 [in].
-    """
-    st = d.stations_in
-    T1 = d.prop("propulsion/pegasus/thrust-cold-ref-static-lbf")
-    T2 = d.prop("propulsion/pegasus/thrust-hot-ref-static-lbf")
-    F_I = d.prop("propulsion/pegasus/intake-force-hover-lbf")
-    ahead = (F_I * (d.x_cg_in - st["intake"]) + T2 * spacing_in) / (T1 + T2)
-    x1 = d.x_cg_in - ahead
-    return replace(d, stations_in={**st, "cold_nozzle": x1, "hot_nozzle": x1 + spacing_in})
-
-
 def independent_values(d: AircraftData) -> np.ndarray:
     """The independent data set's values of :data:`PARAMETERS`.
 
@@ -124,16 +103,14 @@ def apply(d: AircraftData, x) -> AircraftData:
     -----
     The weight moves the mass; the radius of gyration sets I_yy with the new mass;
     the CG moves the ballast-free CG station; the intake then the nozzles follow
-    the provenance's derivations (:func:`nozzles_from_hover_balance`).
+    the provenance's derivations (:func:`pyanalysis.model.nozzles_from_hover_balance`).
     """
     W, ky, cg, spacing, intake, C5, C6, z_wb = (float(v) for v in x)
-    mass = d.mass_slug * W / d.weight_lbf
-    half_length_ft = d.prop("geometry/fuselage-length-in") / 12.0 / 2.0
-    out = replace(d, weight_lbf=W, mass_slug=mass, Iyy_slug_ft2=mass * (ky * half_length_ft) ** 2,
+    out = replace(d, weight_lbf=W, mass_slug=d.mass_slug * W / d.weight_lbf,
                   x_cg_in=d.x_at_mac_fraction(cg), z_ac_in=z_wb,
                   stations_in={**d.stations_in, "intake": intake},
                   props={**d.props, _C5: C5, _C6: C6})
-    return nozzles_from_hover_balance(out, spacing)
+    return nozzles_from_hover_balance(with_pitch_radius_of_gyration(out, ky), spacing)
 
 
 def _bounds() -> tuple[np.ndarray, np.ndarray]:

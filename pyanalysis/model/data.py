@@ -10,14 +10,15 @@ measures); heights ``z_*_in`` are inches up from the fuselage datum line.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from ..units import IN_PER_FT
 from .files import xml_table
 
-__all__ = ["AircraftData", "aircraft_data", "neutral_stick_in"]
+__all__ = ["AircraftData", "aircraft_data", "neutral_stick_in", "nozzles_from_hover_balance",
+           "with_pitch_radius_of_gyration"]
 
 
 # Stations of the model's external forces (aircraft/P1127/P1127.xml), by role.
@@ -163,3 +164,37 @@ def neutral_stick_in() -> float:
     _, x, y = xml_table("rcs/moment-ref-lbft")
     order = np.argsort(y)
     return float(np.interp(0.0, y[order], x[order]))
+
+
+def nozzles_from_hover_balance(d: AircraftData, spacing_in: float) -> AircraftData:
+    """The nozzles placed as docs/data-provenance.md places them.
+
+    The hover moment balance at 95 % RPM with the nozzles vertical and the puffers at
+    zero, T1 (h - h_T1) + T2 (h - h_T2) = F_I (h - x_intake), with h_T2 = h_T1 + spacing.
+
+    Parameters
+    ----------
+    d : AircraftData
+    spacing_in : float
+        h_T2 - h_T1 [in].
+    """
+    st = d.stations_in
+    T1 = d.prop("propulsion/pegasus/thrust-cold-ref-static-lbf")
+    T2 = d.prop("propulsion/pegasus/thrust-hot-ref-static-lbf")
+    F_I = d.prop("propulsion/pegasus/intake-force-hover-lbf")
+    ahead = (F_I * (d.x_cg_in - st["intake"]) + T2 * spacing_in) / (T1 + T2)
+    x1 = d.x_cg_in - ahead
+    return replace(d, stations_in={**st, "cold_nozzle": x1, "hot_nozzle": x1 + spacing_in})
+
+
+def with_pitch_radius_of_gyration(d: AircraftData, ratio: float) -> AircraftData:
+    """I_yy = m (k_y)^2 with k_y = ``ratio`` L/2, as docs/data-provenance.md estimates it.
+
+    Parameters
+    ----------
+    d : AircraftData
+    ratio : float
+        k_y / (L/2), L the fuselage length (``geometry/fuselage-length-in``).
+    """
+    half_length_ft = d.prop("geometry/fuselage-length-in") / IN_PER_FT / 2.0
+    return replace(d, Iyy_slug_ft2=d.mass_slug * (ratio * half_length_ft) ** 2)

@@ -156,7 +156,7 @@ def page(d, stored: dict | None = None) -> str:
     from ..identification.parameters import to_unit
     z_rec = to_unit(x_rec)
     q_ind, q_rec = problem.quantities(problem.z0()), problem.quantities(z_rec)
-    r_ind, r_rec = problem.residuals(problem.z0()), problem.residuals(z_rec)
+    r_ind, r_rec = problem.residuals_of(q_ind), problem.residuals_of(q_rec)
     ident = identifiability(problem, x_rec)
 
     t_rows = ["| target (thesis line) | thesis | tolerance | independent | reconstructed | residual (tolerances) |",

@@ -20,7 +20,7 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
-from ..model import AircraftData, FlightState
+from ..model import AircraftData, FlightState, nozzles_from_hover_balance, with_pitch_radius_of_gyration
 from ..units import IN_PER_FT
 from ..thesis.closed_form import derivatives
 from ..thesis.table1 import load_table1
@@ -107,17 +107,6 @@ def _with_prop(d: AircraftData, name: str, value: float) -> AircraftData:
     return replace(d, props={**d.props, name: value})
 
 
-def _with_nozzle_spacing(d: AircraftData, spacing_in: float) -> AircraftData:
-    """Nozzles re-placed by the provenance's hover moment balance with another spacing."""
-    st = d.stations_in
-    T1 = d.prop("propulsion/pegasus/thrust-cold-ref-static-lbf")
-    T2 = d.prop("propulsion/pegasus/thrust-hot-ref-static-lbf")
-    F_I = d.prop("propulsion/pegasus/intake-force-hover-lbf")
-    ahead = (F_I * (d.x_cg_in - st["intake"]) + T2 * spacing_in) / (T1 + T2)
-    x1 = d.x_cg_in - ahead
-    return replace(d, stations_in={**st, "cold_nozzle": x1, "hot_nozzle": x1 + spacing_in})
-
-
 def _with_station(d: AircraftData, key: str, x_in: float) -> AircraftData:
     return replace(d, stations_in={**d.stations_in, key: x_in})
 
@@ -136,24 +125,19 @@ def _with_tail_span(d: AircraftData, span_in: float) -> AircraftData:
     return replace(d, S_T_ft2=span_in * mean_chord_in / IN_PER_FT**2)
 
 
-def _with_radius_of_gyration(d: AircraftData, ratio: float) -> AircraftData:
-    """I_yy with the pitch radius of gyration at ``ratio`` of half the fuselage length."""
-    return replace(d, Iyy_slug_ft2=d.Iyy_slug_ft2 * (ratio / d.pitch_radius_of_gyration_ratio) ** 2)
-
-
 ESTIMATES = {
     # +-500 lb: +1000 would put the weight above the 95 % hover limit (about 13,760 lb),
     # where the accelerating transition cannot start from a hover.
     "weight -500 lb": lambda d: _with_weight(d, d.weight_lbf - 500.0),
     "weight +500 lb": lambda d: _with_weight(d, d.weight_lbf + 500.0),
     # a fighter's k_y / (L/2) is 0.34-0.38 (docs/data-provenance.md)
-    "I_yy with k_y = 0.34 L/2": lambda d: _with_radius_of_gyration(d, 0.34),
-    "I_yy with k_y = 0.38 L/2": lambda d: _with_radius_of_gyration(d, 0.38),
+    "I_yy with k_y = 0.34 L/2": lambda d: with_pitch_radius_of_gyration(d, 0.34),
+    "I_yy with k_y = 0.38 L/2": lambda d: with_pitch_radius_of_gyration(d, 0.38),
     "hot thrust slope C5 = 0": lambda d: _with_prop(d, "propulsion/pegasus/thrust-hot-speed-slope-lbf_fps", 0.0),
     "hot thrust slope C5 = 2.37 (least squares)": lambda d: _with_prop(
         d, "propulsion/pegasus/thrust-hot-speed-slope-lbf_fps", 2.37),
-    "nozzle spacing 40 in": lambda d: _with_nozzle_spacing(d, 40.0),
-    "nozzle spacing 60 in": lambda d: _with_nozzle_spacing(d, 60.0),
+    "nozzle spacing 40 in": lambda d: nozzles_from_hover_balance(d, 40.0),
+    "nozzle spacing 60 in": lambda d: nozzles_from_hover_balance(d, 60.0),
     "intake 20 in further aft": lambda d: _with_station(d, "intake", d.stations_in["intake"] + 20.0),
     "tail area from App. A's b_H/b_v (49.3 ft^2)": lambda d: _with_tail_span(d, APP_A_TAIL_SPAN_IN),
     "tail a.c. 12 in forward": lambda d: _with_station(d, "tail_ac", d.stations_in["tail_ac"] - 12.0),

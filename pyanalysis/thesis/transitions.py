@@ -40,6 +40,11 @@ __all__ = ["TransitionPoint", "accelerating", "nonaccelerating", "isa_density", 
            "moment_trim_stick"]
 
 
+def _isa_temperature_R(h_ft: float) -> float:
+    """ISA temperature [deg R] at geopotential altitude ``h_ft`` [ft] (troposphere)."""
+    return 518.67 - 0.00356616 * h_ft
+
+
 def isa_density(h_ft: float) -> float:
     """ISA density [slug/ft^3] at geopotential altitude ``h_ft`` [ft] (troposphere).
 
@@ -48,8 +53,7 @@ def isa_density(h_ft: float) -> float:
     h_ft : float
         Geopotential altitude [ft], below 36,089 ft.
     """
-    T = 518.67 - 0.00356616 * h_ft
-    return 0.0023769 * (T / 518.67) ** 4.2559
+    return 0.0023769 * (_isa_temperature_R(h_ft) / 518.67) ** 4.2559
 
 
 def isa_speed_of_sound_fps(h_ft: float) -> float:
@@ -60,8 +64,7 @@ def isa_speed_of_sound_fps(h_ft: float) -> float:
     h_ft : float
         Geopotential altitude [ft], below 36,089 ft.
     """
-    T_R = 518.67 - 0.00356616 * h_ft
-    return (1.4 * 1716.49 * T_R) ** 0.5
+    return (1.4 * 1716.49 * _isa_temperature_R(h_ft)) ** 0.5
 
 
 @dataclass
