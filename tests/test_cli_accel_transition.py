@@ -64,14 +64,23 @@ def test_a_transition_past_the_models_speed_range_warns(tmp_path):
 
 
 def test_no_figures_leaves_no_stale_figures(tmp_path, capsys):
-    """Issue 21, D8, and issue 27: a run without figures into a folder an earlier run with
-    figures wrote leaves none of the earlier figures (the folder is written whole), and its
-    manifest lists exactly the files there."""
+    """Issue 27, item 3: the default run draws every figure and embeds it in report.html (the
+    seven of the report's captions, each the PNG on disk). Issue 21, D8, and issue 27: a run
+    with --no-figures into that folder leaves none of the earlier figures (the folder is
+    written whole), and its manifest lists exactly the files there."""
+    import base64
     import json
+    import re
+
+    from pyanalysis.report.run_report import FIGURE_CAPTIONS
     out = tmp_path / "run"
-    assert accel_transition.main(["--out", str(out), "--quiet", "--figures"]) == 0
-    assert (out / "figures" / "time_history.png").is_file()
     assert accel_transition.main(["--out", str(out), "--quiet"]) == 0
+    drawn = {p.name: p.read_bytes() for p in (out / "figures").glob("*.png")}
+    assert set(drawn) == set(FIGURE_CAPTIONS) and len(drawn) == 7
+    embedded = [base64.b64decode(m) for m in
+                re.findall(r"src=.data:image/png;base64,([^'\"]+)", (out / "report.html").read_text())]
+    assert sorted(embedded) == sorted(drawn.values())
+    assert accel_transition.main(["--out", str(out), "--quiet", "--no-figures"]) == 0
     assert not (out / "figures").exists()
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["tool"] == "accel_transition.py" and manifest["options"]["figures"] is False
@@ -82,7 +91,7 @@ def test_no_figures_leaves_no_stale_figures(tmp_path, capsys):
 def test_no_cross_check_leaves_out_fglinearization(tmp_path):
     """Issue 18, speed: the cross-check is an option (off by default, --cross-check); without
     it roots.csv has no fglinearization rows and the report says it was off."""
-    assert accel_transition.main(["--out", str(tmp_path), "--quiet"]) == 0
+    assert accel_transition.main(["--out", str(tmp_path), "--quiet", "--no-figures"]) == 0
     r = pd.read_csv(tmp_path / "roots.csv", comment="#")
     assert "fglinearization" not in set(r.source) and {"jsbsim", "closed_form"} <= set(r.source)
     assert "FGLinearization cross-check | False" in (tmp_path / "report.md").read_text()

@@ -55,7 +55,7 @@ def test_unwritable_output_gives_one_line_and_exit_2(tmp_path):
 @pytest.mark.slow
 def test_accel_transition_outputs(tmp_path):
     """The main job's output contract (transitions issue): the CSV files with their columns, in
-    its default run (no figures, no cross-check: issue 18)."""
+    its default run (no cross-check: issue 18; the figures: issue 27)."""
     out = _run(SCRIPTS / "accel_transition.py", "--out", tmp_path, "--quiet")
     assert out.returncode == 0, out.stderr
     ts = pd.read_csv(tmp_path / "timeseries.csv", comment="#")
@@ -77,7 +77,7 @@ def test_accel_transition_outputs(tmp_path):
     assert list(r.columns) == ["point", "V_kts", "source", "plane", "re", "im", "t_double_s", "t_half_s", "period_s",
                                "mode_name"]
     assert set(r["source"]) == {"jsbsim", "closed_form"}  # fglinearization with --cross-check (test_report_run_report.py)
-    assert not (tmp_path / "figures").exists()
+    assert {f.name for f in (tmp_path / "figures").glob("*.png")} >= {"time_history.png", "roots.png"}
     # The lateral rows (issue: lateral rows in roots.csv with a plane column) are lateral_roots.csv's.
     assert set(r["plane"]) == {"longitudinal", "lateral"}
     lat = pd.read_csv(tmp_path / "lateral_roots.csv", comment="#")

@@ -16,7 +16,7 @@ from pathlib import Path
 
 from ..errors import ModelError
 
-__all__ = ["OneLineParser", "path_arg", "positive", "run", "writable_folder"]
+__all__ = ["OneLineParser", "figures_option", "path_arg", "positive", "run", "writable_folder"]
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -30,6 +30,21 @@ class OneLineParser(argparse.ArgumentParser):
         message : str
         """
         self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def figures_option(ap: argparse.ArgumentParser, what: str = "the figures into OUT/figures") -> None:
+    """``--figures`` / ``--no-figures``, the same on every tool: figures are drawn by default
+    (issue 27), and the folder is written whole, so an earlier run's figures go with it.
+
+    Parameters
+    ----------
+    ap : argparse.ArgumentParser
+    what : str
+        What the option draws, for its help.
+    """
+    ap.add_argument("--figures", action=argparse.BooleanOptionalAction, default=True,
+                    help=f"draw {what} (the default); --no-figures skips them, for speed (the folder is "
+                         "written whole: an earlier run's figures go with it)")
 
 
 def positive(name: str):
@@ -227,8 +242,12 @@ class staged:
 
     def __exit__(self, exc_type, exc, tb) -> bool:
         import shutil
-        if exc_type is not None:
+        if exc_type is not None or interrupts.seen:  # a Ctrl-C a finalizer swallowed counts too
+            from . import forked
+            forked.stop_all()  # no child of this run's writes here after the folder is removed
             shutil.rmtree(self.work, ignore_errors=True)
+            if exc_type is None:
+                raise KeyboardInterrupt
             return False
         self._manifest()
         old = self.out.parent / f".{self.out.name}.old-{self.work.name.rsplit('-', 1)[1]}"
@@ -249,6 +268,47 @@ class staged:
                                                       "files": files}, indent=1, default=str) + "\n")
 
 
+class interrupts:
+    """Ctrl-C, however it arrives (issue 27: an interrupt while the figures were drawn was
+    once swallowed and the run ended with exit 0, and sometimes printed "Exception ignored").
+
+    Python raises :class:`KeyboardInterrupt` wherever the main thread is; raised inside a
+    finalizer or a weak-reference callback (matplotlib's figures have both) it cannot
+    propagate and is dropped. :meth:`guard` records every Ctrl-C in :attr:`seen` as well,
+    drops only the "Exception ignored" report of such an interrupt, and :func:`run` and
+    :class:`staged` act on :attr:`seen`: no folder is swapped into place after a Ctrl-C and
+    the exit code is 130.
+    """
+
+    seen = False
+
+    @classmethod
+    def _on_sigint(cls, signum, frame):
+        cls.seen = True
+        raise KeyboardInterrupt
+
+    @classmethod
+    def guard(cls):
+        """Install the handler (in the main thread only); returns a callable that undoes it."""
+        import signal
+        import threading
+        if threading.current_thread() is not threading.main_thread():
+            return lambda: None
+        cls.seen = False
+        previous, hook = signal.signal(signal.SIGINT, cls._on_sigint), sys.unraisablehook
+
+        def quiet(unraisable):
+            if not issubclass(unraisable.exc_type, KeyboardInterrupt):
+                hook(unraisable)
+        sys.unraisablehook = quiet
+
+        def undo():
+            signal.signal(signal.SIGINT, previous)
+            sys.unraisablehook = hook
+            cls.seen = False
+        return undo
+
+
 def run(main, prog: str, exiting: bool = True) -> int:
     """Call ``main()``; model and trim errors become one line on stderr and exit code 1.
 
@@ -267,8 +327,12 @@ def run(main, prog: str, exiting: bool = True) -> int:
     # The tools only write figures to files: Agg, unless the user chose a backend (read by
     # matplotlib when it is first imported, which the tools do lazily, after this).
     os.environ.setdefault("MPLBACKEND", "Agg")
+    undo = interrupts.guard()
     try:
-        return main()
+        code = main()
+        if interrupts.seen:  # swallowed on the way (a finalizer's): still an interrupted run
+            raise KeyboardInterrupt
+        return code
     except ModelError as e:
         print(f"{prog}: {e}", file=sys.stderr)
         return 1
@@ -279,6 +343,7 @@ def run(main, prog: str, exiting: bool = True) -> int:
         print(f"{prog}: interrupted", file=sys.stderr)
         return 130
     finally:
+        undo()
         if exiting:  # every output is closed by now: nothing in the frozen objects needs finalizing
             import gc
             gc.freeze()

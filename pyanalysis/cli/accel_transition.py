@@ -14,7 +14,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import OneLineParser, path_arg, positive, run, writable_folder
+from . import OneLineParser, figures_option, path_arg, positive, run, writable_folder
 
 PROG = "accel_transition.py"
 
@@ -122,9 +122,7 @@ def parser() -> OneLineParser:
                     help="also take JSBSim's own FGLinearization above 30 kt, every 20 kt and at the Table I "
                          "speeds (the fglinearization rows of roots.csv): off by default, it is several times "
                          "the cost of the rest of the run")
-    ap.add_argument("--figures", action=argparse.BooleanOptionalAction, default=False,
-                    help="draw the figures into OUT/figures and the report (off by default: they take several "
-                         "times the rest of the run; the folder is written whole, so an earlier run's go with it)")
+    figures_option(ap, "the figures into OUT/figures, embedded in report.html")
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     return ap
 
@@ -182,6 +180,8 @@ def main(argv=None) -> int:
         from ..report import export, lateral, run_report  # noqa: F401
         from ..model import load_fdm
         fdm = load_fdm(dataset=args.dataset)  # the SAS gains' and the envelope check's, while waiting
+        if args.figures:  # matplotlib's import, about as long as the flight, inherited by the forked writer
+            from ..report import lateral, plots  # noqa: F401,F811
         tr = wait()
     import gc
     collecting = gc.isenabled()
@@ -217,13 +217,15 @@ def _write_flight(args, out, tr, ds: str) -> None:
     write_lateral(tr.points, out, f"{ds} accelerating transition")
     from ..report.linear_models import write_linear_models
     write_linear_models(tr.points, out, f"{ds} accelerating transition")
-    if args.figures:
-        from ..report.plots import time_history_figure
+    if args.figures:  # the figures that need no derivative table: about half the drawing
+        from ..report.plots import dataset_label, performance_figures, time_history_figure
         lateral_roots_figure(lateral_root_table(tr.points), out / "figures" / "lateral_roots.png",
                              f"{ds}: lateral roots along the accelerating transition (JSBSim)")
         time_history_figure(tr.timeseries, out / "figures" / "time_history.png", TIMESERIES_UNITS,
                             f"{ds}: the accelerating transition flown in JSBSim ({args.rate:g} deg/s, "
                             f"{args.pitch_control}), against time")
+        with dataset_label(args.dataset):
+            performance_figures(tr.timeseries, out / "figures", transition="accelerating")
 
 
 def _write(args, out, tr, progress, t0, fdm=None, shown=None) -> int:
@@ -263,9 +265,10 @@ def _write_rest(args, out, tr, progress, t0, fdm, shown, ds, flight_tables) -> i
                                               + table1_markdown(derivs) + "\n")
     if args.figures:
         progress("drawing figures")
-        from ..report.plots import dataset_label, transition_figures
+        from ..report.plots import dataset_label, derivative_figures, stalled_spans_kts
         with dataset_label(args.dataset):
-            transition_figures(tr.timeseries, derivs, None, out / "figures", transition="accelerating")
+            derivative_figures(derivs, out / "figures", transition="accelerating",
+                               stalled_kts=stalled_spans_kts(tr.timeseries))
     if tr.cross_check is not None:
         progress("FGLinearization cross-check")
         tr.cross_check.attach(tr.points)

@@ -15,7 +15,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import OneLineParser, count, path_arg, run, writable_folder
+from . import OneLineParser, count, figures_option, path_arg, run, writable_folder
 
 PROG = "design_study.py"
 
@@ -47,7 +47,7 @@ def parser() -> OneLineParser:
                     help="local pool size (default every core)")
     ap.add_argument("--limit", type=_count("--limit"), default=None,
                     help="evaluate at most this many of the remaining samples, then stop (rerun to resume)")
-    ap.add_argument("--no-figures", action="store_true", help="skip the figures")
+    figures_option(ap)
     ap.add_argument("--quiet", action="store_true", help="no progress bar")
     ap.add_argument("--page", action="store_true",
                     help="run (or resume) the example studies of studies/ into out/studies/ and regenerate "
@@ -128,7 +128,7 @@ def main(argv=None) -> int:
         print(f"{r.stage}: {r.total} samples, {r.stored_before} already stored, {r.evaluated} evaluated "
               f"({r.failed} failed) in {r.seconds:.1f} s on {r.workers} worker(s), {r.executor}")
     complete = all(r.stored_before + r.evaluated == r.total for r in reports)
-    if complete and not args.no_figures:
+    if complete and args.figures:
         from ..studies.figures import sobol_warnings, study_figures
         for path in study_figures(study, out, out / "figures"):
             print(f"wrote {path}")

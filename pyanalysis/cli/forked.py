@@ -14,7 +14,18 @@ import multiprocessing
 
 from ..errors import ModelError
 
-__all__ = ["start"]
+__all__ = ["start", "stop_all"]
+
+_LIVE: list = []
+"""The cancel callables of the children not yet collected (:func:`stop_all`)."""
+
+
+def stop_all() -> None:
+    """Stop every child not yet collected: a failed or interrupted run calls this before its
+    partial folder is removed (:class:`pyanalysis.cli.staged`), so that no child writes there
+    afterwards, whatever moment the interrupt came at."""
+    while _LIVE:
+        _LIVE.pop()()
 
 
 def start(fn, /, **kwargs):
@@ -52,20 +63,24 @@ def start(fn, /, **kwargs):
     receive, send = ctx.Pipe(duplex=False)
 
     def child():
+        import signal
+        receive.close()  # the parent's end: with it closed here, a send to a parent gone fails at once
+        # The parent alone answers Ctrl-C (the terminal sends it to both): it stops this child.
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
         try:
             outcome = (True, fn(**kwargs))
         except BaseException as e:  # noqa: BLE001 - every outcome goes back to the parent
             outcome = (False, e)
         try:
             send.send(outcome)
+        except OSError:  # the parent is gone: no one to tell
+            return
         except Exception as e:  # noqa: BLE001 - an exception that does not pickle: its message
             send.send((False, ModelError(f"{type(outcome[1]).__name__}: {outcome[1]}" if not outcome[0] else
                                          f"the flight's result could not be sent back: {e}")))
 
     process = ctx.Process(target=child, daemon=True)
-    process.start()
-    gc.unfreeze()  # the parent goes on (a test, say): its objects collectable again
-    send.close()
 
     def wait():
         try:
@@ -74,6 +89,7 @@ def start(fn, /, **kwargs):
             process.join()
             raise ModelError(f"the flight's process ended without a result (exit code {process.exitcode})") from None
         finally:
+            _forget()
             receive.close()
         process.join()
         if not ok:
@@ -82,9 +98,26 @@ def start(fn, /, **kwargs):
 
     def cancel():
         """Stop the child (the parent failed or was interrupted: nothing more is to be written)."""
+        _forget()
         if process.is_alive():
             process.terminate()
         process.join()
         receive.close()
+
+    def _forget():
+        if cancel in _LIVE:
+            _LIVE.remove(cancel)
     wait.cancel = cancel
+
+    import signal
+    # Ctrl-C held back while the child is forked and registered (it is raised, if it came, as
+    # this returns): one between the fork and _LIVE would leave a child that no one stops.
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        process.start()
+        _LIVE.append(cancel)
+    finally:
+        gc.unfreeze()  # the parent goes on (a test, say): its objects collectable again
+        send.close()
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     return wait

@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from . import OneLineParser, checkout_root, path_arg, run, writable_folder
+from . import OneLineParser, checkout_root, figures_option, path_arg, run, writable_folder
 
 PROG = "handling_qualities.py"
 
@@ -49,8 +49,11 @@ def main(argv=None) -> int:
                     help="output folder, created if needed (default out/handling_qualities)")
     ap.add_argument("--page", action="store_true",
                     help="also write docs/handling-qualities.md, its figure and the README's block in this checkout")
+    figures_option(ap, "OUT/figures/handling_qualities.png")
     ap.add_argument("--quiet", action="store_true", help="no progress on stderr")
     args = ap.parse_args(argv)
+    if args.page and not args.figures:
+        ap.error("--page draws the page's figure: it cannot be given with --no-figures")
     if args.page and checkout_root() is None:
         # issue 27, item 3: an installed copy wrote site-packages/docs/ and then failed
         ap.error("--page writes a checkout's docs/ and README.md: run it from a checkout, not an installed copy")
@@ -83,7 +86,8 @@ def main(argv=None) -> int:
     with stage as work:
         write_csv(table, work / "handling_qualities.csv", HQ_UNITS,
                   "P.1127 handling qualities, MIL-F-8785C Category C Class IV, open loop and with the pitch SAS")
-        hq_figure(table, work / "figures" / "handling_qualities.png")
+        if args.figures:
+            hq_figure(table, work / "figures" / "handling_qualities.png")
     from ..report.handling_page import level_text
     summary = level_summary(table)
     for col in ("open loop", "with SAS"):
@@ -96,7 +100,7 @@ def main(argv=None) -> int:
     if args.page:
         from ..handling.sas import attitude_held_growth
         _write_page(table, flights, fdm, attitude_held_growth(sas.points), hold, steady)
-    print(f"wrote {out}/ (handling_qualities.csv, figures/handling_qualities.png) in {time.perf_counter() - t0:.1f} s")
+    print(f"wrote {out}/ (handling_qualities.csv{', figures/handling_qualities.png' if args.figures else ''}) in {time.perf_counter() - t0:.1f} s")
     return 0
 
 

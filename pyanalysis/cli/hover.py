@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from . import OneLineParser, path_arg, positive, run, writable_folder
+from . import OneLineParser, figures_option, path_arg, positive, run, writable_folder
 
 PROG = "hover.py"
 
@@ -63,8 +63,7 @@ def main(argv=None) -> int:
                     default="independent",
                     help="the P.1127 data set: the independent estimates (default) or the reconstruction "
                          "from the thesis's reported transition (docs/reconstruction.md)")
-    ap.add_argument("--no-figures", action="store_true",
-                    help="skip figures/time_history.png (the folder is written whole: an earlier run's figure goes with it)")
+    figures_option(ap, "OUT/figures/time_history.png")
     args = ap.parse_args(argv)
     if args.duration > MAX_DURATION_S:
         ap.error(f"--duration {args.duration:g} s is above {MAX_DURATION_S:g} s")
@@ -103,7 +102,7 @@ def main(argv=None) -> int:
     units = {k: u for k, (_, u) in COLUMNS.items()}
     with stage as work:
         write_csv(pd.DataFrame(rows), work / "timeseries.csv", units, title)
-        if rows and not args.no_figures:
+        if rows and args.figures:
             from ..report.plots import time_history_figure
             time_history_figure(pd.DataFrame(rows), work / "figures" / "time_history.png", units, title)
     path = out / "timeseries.csv"
@@ -114,7 +113,7 @@ def main(argv=None) -> int:
     # JSBSim steps at 120 Hz: the flight ends at the first step at or past --duration
     print(f"after {fdm['simulation/sim-time-sec']:.3f} s: h = {fdm['position/h-sl-ft']:.1f} ft, "
           f"theta = {fdm['attitude/theta-deg']:.2f} deg; wrote {path}"
-          f"{'' if args.no_figures else ' and ' + str(out / 'figures' / 'time_history.png')}")
+          f"{'' if not args.figures else ' and ' + str(out / 'figures' / 'time_history.png')}")
     return 0
 
 

@@ -13,7 +13,7 @@ import math
 import time
 from pathlib import Path
 
-from . import OneLineParser, path_arg, positive, run, writable_folder
+from . import OneLineParser, figures_option, path_arg, positive, run, writable_folder
 
 PROG = "steady_transition.py"
 
@@ -43,8 +43,7 @@ def main(argv=None) -> int:
                     default="independent",
                     help="the P.1127 data set: the independent estimates (default) or the reconstruction "
                          "from the thesis's reported transition (docs/reconstruction.md)")
-    ap.add_argument("--no-figures", action="store_true",
-                    help="skip the figures (the folder is written whole: an earlier run's figures go with it)")
+    figures_option(ap, "the figures into OUT/figures, embedded in report.html")
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     args = ap.parse_args(argv)
     lo, hi = (math.degrees(declared(f"aero/alpha-{e}-flaps50-rad")) for e in ("min", "max"))
@@ -98,7 +97,7 @@ def main(argv=None) -> int:
         write_lateral(tr.points, out, f"P.1127 ({args.dataset} data set) nonaccelerating transition")
         from ..report.linear_models import write_linear_models
         write_linear_models(tr.points, out, f"P.1127 ({args.dataset} data set) nonaccelerating transition")
-        if not args.no_figures:
+        if args.figures:
             lateral_roots_figure(lateral_root_table(tr.points), out / "figures" / "lateral_roots.png",
                                  f"P.1127 ({args.dataset} data set): lateral roots along the nonaccelerating transition (JSBSim)")
         # Table I is Hawker Siddeley's accelerating transition: beside this one's points at
@@ -112,7 +111,7 @@ def main(argv=None) -> int:
                        f"nonaccelerating transition's nearest speeds (within one speed step), at alpha {args.alpha:g} deg.")
         (out / "table1_comparison.md").write_text(f"P.1127 ({args.dataset} data set). {table1_note}\n\n"
                                                   + table1_markdown(pd.concat([derivs, hs], ignore_index=True)) + "\n")
-        if not args.no_figures:
+        if args.figures:
             progress("drawing figures")
             from ..report.plots import dataset_label, transition_figures
             with dataset_label(args.dataset):
@@ -131,9 +130,9 @@ def main(argv=None) -> int:
         transition_report(out, f"P.1127 ({args.dataset} data set): the nonaccelerating transition trimmed in JSBSim",
                           {"tool": PROG, "data set": args.dataset, "speed step (ft/s)": args.dv,
                            "angle of attack (deg)": args.alpha, "closed form's form": "derived",
-                           "figures": not args.no_figures},
+                           "figures": args.figures},
                           [], "\n".join(lines), pd.concat([derivs, hs], ignore_index=True), roots, hq, table1_note,
-                          figures=() if args.no_figures else
+                          figures=() if not args.figures else
                           tuple(f for f in FIGURE_CAPTIONS if f != "time_history.png"))  # no time: steady points
         progress.done()
         print(f"data set: {args.dataset}")
