@@ -75,7 +75,7 @@ def _assert_png(path, min_bytes=5000):
 
 
 def _titles(fig):
-    return [ax.get_title() for ax in fig.axes if ax.get_visible() and ax.get_title()]
+    return [ax.get_title(loc="right") for ax in fig.axes if ax.get_visible() and ax.get_title(loc="right")]
 
 
 @pytest.fixture(scope="module")
@@ -260,7 +260,7 @@ def test_root_bands_and_captions(closing, transition, expected):
     fig = plots._roots_figure(_roots(), transition)
     closing(fig)
     assert _titles(fig) == expected
-    panels = [ax for ax in fig.axes if ax.get_title()]
+    panels = [ax for ax in fig.axes if ax.get_title(loc="right")]
     # a root at a split speed goes into the faster band; 130 kt is in the last band of both
     n_offsets = [sum(len(c.get_offsets()) for c in ax.collections) for ax in panels]
     assert sum(n_offsets) == len(_roots())
@@ -330,10 +330,10 @@ def test_time_history_draws_what_is_there_against_time_with_units():
     fig = plots._time_history_figure(_timeseries(), units, "t")
     try:
         shown = [ax for ax in fig.axes if ax.get_visible()]
-        titles = [ax.get_title() for ax in shown]
+        titles = [ax.get_title(loc="right") for ax in shown]
         assert titles == ["Airspeed V", "Altitude h", "Pitch attitude theta", "Angle of attack alpha", "Nozzle angle"]
         assert [ax.get_ylabel() for ax in shown] == ["(kt)", "(ft)", "(deg)", "(deg)", "(deg)"]
-        notes = {ax.get_title(): " ".join(t.get_text() for t in ax.texts) for ax in shown}
+        notes = {ax.get_title(loc="right"): " ".join(t.get_text() for t in ax.texts) for ax in shown}
         assert "constant to within" in notes["Pitch attitude theta"] and "constant" in notes["Altitude h"]
         assert "constant" not in notes["Airspeed V"]
         lo, hi = shown[2].get_ylim()
@@ -387,3 +387,67 @@ def test_importing_the_figures_leaves_the_users_backend_alone():
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60)
     assert r.returncode == 0 and r.stdout.strip() == "svg", r.stderr
+
+
+# --------------------------------------------------------------------------- issue 27, item 8
+
+def test_root_colour_bar_is_linear_in_speed_from_zero(closing):
+    """The colour bar: equal steps of colour are equal steps of speed, from 0 kt to the fastest
+    root's speed (it was piecewise, each speed band an equal share)."""
+    from matplotlib.colors import Normalize
+    fig = plots._roots_figure(_roots(), "accelerating")
+    closing(fig)
+    bar = [ax for ax in fig.axes if ax.get_ylabel() == "Airspeed V (kt)"]
+    assert len(bar) == 1
+    norm = bar[0]._colorbar.mappable.norm
+    assert type(norm) is Normalize and (norm.vmin, norm.vmax) == (0.0, 200.0)
+    assert norm(50.0) == pytest.approx(0.25) and norm(150.0) == pytest.approx(0.75)
+
+
+def test_squeezed_slow_roots_get_a_panel_of_their_own(closing):
+    """A short period reaching 4 rad/s beside a phugoid of 0.05 rad/s: the fastest band gets a
+    panel near the origin that holds the phugoid's roots, square, within 15 % of its extent."""
+    rows = []
+    for p, v in enumerate((40.0, 100.0, 200.0)):
+        for re_, im in ((-1.0, 4.0), (-1.0, -4.0), (-0.01, 0.05), (-0.01, -0.05), (-0.03, 0.0)):
+            rows.append({"point": p, "V_kts": v, "source": "jsbsim", "re": re_, "im": im})
+    fig = plots._roots_figure(pd.DataFrame(rows), "accelerating")
+    closing(fig)
+    titles = _titles(fig)
+    assert titles[-1] == "30+ kt near the origin: the phugoid and the slow real roots"
+    zoom = [ax for ax in fig.axes if ax.get_title(loc="right") == titles[-1]][0]
+    half = zoom.get_xlim()[1]
+    assert zoom.get_xlim() == (-half, half) and zoom.get_ylim() == (-half, half)
+    assert half == pytest.approx(0.05 * 1.15)  # the phugoid's 0.05 rad/s and the 15 % margin
+
+
+def test_closed_form_roots_are_hollow_behind_jsbsims(closing):
+    """Where the sources agree each marker still shows: JSBSim's filled on top, the closed
+    form's hollow and larger behind (the closed form's hid JSBSim's)."""
+    fig = plots._roots_figure(_roots(), "accelerating")
+    closing(fig)
+    ax = [a for a in fig.axes if a.get_title(loc="right").startswith("30+")][0]
+    by_z = sorted(ax.collections, key=lambda c: c.get_zorder())
+    top = by_z[-1]
+    assert len(top.get_facecolors()) and top.get_facecolors()[0][3] == 1.0  # filled: JSBSim
+    hollow = [c for c in ax.collections if len(c.get_facecolors()) == 0]
+    assert hollow and all(c.get_zorder() < top.get_zorder() for c in hollow)
+    assert all(c.get_sizes()[0] > top.get_sizes()[0] for c in hollow)
+
+
+def test_panel_titles_stand_clear_of_the_axis_offset(closing):
+    """A y axis drawn with an offset ("1e-3", top left) and its panel's title (right) do not
+    overlap (they collided on the derivative figures)."""
+    d = _derivatives()
+    d["Mwdot"] = 1e-4 * (1.0 + np.linspace(0.0, 1.0, len(d)))  # of order 1e-4 1/ft, as flown
+    fig = plots._derivative_figure(d, "body_cg", "accelerating")
+    closing(fig)
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    checked = 0
+    for ax in fig.axes:
+        off = ax.yaxis.get_offset_text()
+        if off.get_text() and ax.get_title(loc="right"):
+            assert not off.get_window_extent(r).overlaps(ax._right_title.get_window_extent(r)), ax.get_title(loc="right")
+            checked += 1
+    assert checked >= 1

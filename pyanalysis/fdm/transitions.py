@@ -177,6 +177,15 @@ class Transition:
         return pd.DataFrame(self.samples)
 
 
+FRAME_OUTPUTS = ("rpm_pct", "stick_in", "tail_incidence_deg", "rcs_moment_lbft", "thrust_cold_lbf",
+                 "thrust_hot_lbf", "airfoils_flying")
+"""The timeseries columns that the FCS, the engine and the aerodynamics compute in a frame (the
+others are states). JSBSim fires a script's start event in the first frame: before it these
+hold what run_ic left (stick 0, the RCS demanding 7000 ft lbf), not what flies. The first
+frame evaluates them at t = 0, before it integrates to the next step, so the t = 0 row takes
+them from it (issue 27, item 8: the t = 0 sample looked like a control input)."""
+
+
 def _snapshot(fdm) -> dict:
     row = {k: fdm[p] for k, p in TIMESERIES.items()}
     row["q_deg_sec"] = np.degrees(row["q_deg_sec"])
@@ -530,6 +539,8 @@ def fly_states(fdm, every_kts: float, progress, theta_ref_deg: float = 6.0,
             return rows, states
         if not fdm.run():
             raise ModelError("the accelerating-transition script ended before the nozzles reached 0 deg")
+        if n == 0:
+            rows[0].update({k: fdm[TIMESERIES[k]] for k in FRAME_OUTPUTS})
         n += 1
         if progress and n % 120 == 0:
             progress(f"flying, t = {fdm['simulation/sim-time-sec']:.0f} s, V = {V:.0f} kt")

@@ -66,9 +66,21 @@ def hq_figure(table: pd.DataFrame, path: Path | str, source: str = "jsbsim") -> 
         t = table[(table.transition == name) & (table.source == source)]
         for row, panels, loops in ((axes[2 * k], _PANELS, (False, True)), (axes[2 * k + 1], _LATERAL_PANELS, (False,))):
             for ax, (criterion, label, (y0, y1), bands) in zip(row, panels):
-                ax.axhspan(y0, y1, color="0.88", zorder=0, label="worse than Level 3")
-                for (lo, hi), colour, level in zip(reversed(bands), reversed(shades), (3, 2, 1)):
-                    ax.axhspan(lo, hi, color=colour, zorder=0, label=f"Level {level}")
+                # The level bands only over the speeds where the clause gives a level (issue 27,
+                # item 8: they were drawn where none applies, the lateral clauses below V_con).
+                judged = t[(t.criterion == criterion) & t["level"].notna()].V_kts.to_numpy(dtype=float)
+                if judged.size:
+                    span = [judged.min(), judged.max()]
+                    if span[1] - span[0] < 1.0:  # one speed (the lateral clauses: V_con only): a strip there
+                        pad = 0.015 * float(np.ptp(t.V_kts.to_numpy(dtype=float)) or 100.0)
+                        span = [span[0] - pad, span[1] + pad]
+                        ax.text(0.98, 0.96, f"a level at {judged.min():.0f} kt (V_con) only", transform=ax.transAxes,
+                                ha="right", va="top", fontsize="x-small", color="0.3")
+                    ax.fill_between(span, y0, y1, color="0.88", zorder=0, lw=0, label="worse than Level 3")
+                    for (lo, hi), colour, level in zip(reversed(bands), reversed(shades), (3, 2, 1)):
+                        ax.fill_between(span, lo, hi, color=colour, zorder=0, lw=0, label=f"Level {level}")
+                else:
+                    ax.text(0.5, 0.5, "no level applies", transform=ax.transAxes, ha="center", color="0.4")
                 for sas, style in ((False, dict(marker="o", ls="", mfc="none", color="0.35", label="open loop")),
                                    (True, dict(marker=".", ls="-", color="C0", label="with SAS"))):
                     if sas not in loops:
@@ -79,7 +91,7 @@ def hq_figure(table: pd.DataFrame, path: Path | str, source: str = "jsbsim") -> 
                         v = np.where(np.isinf(v), 0.0, math.log(2) / v)
                     ax.plot(rows.V_kts, np.clip(v, y0, y1), ms=4, **style)  # off-scale values on the edge
                 ax.set_ylim(y0, y1)
-                ax.set_title(f"{name}: {label}", fontsize=8.5)
+                ax.set_title(f"{name}:\n{label}", fontsize=8.5)  # two lines: one was cut at the figure's edge
                 ax.set_xlabel("Airspeed V (kt)")
     axes[0][0].legend(fontsize="x-small", loc="upper right")
     fig.suptitle("MIL-F-8785C Category C, Class IV, JSBSim's derivatives, open loop and with the pitch SAS: longitudinal "

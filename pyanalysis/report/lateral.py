@@ -131,15 +131,15 @@ def _lateral_roots_figure(plt, roots, path, title):
         if len(osc):
             ax2.plot(osc.V_kts, osc.im, marker, color=color, ms=4, label=label)
     ax1.axhline(0.0, color="k", lw=0.8)
-    ax1.set_xlabel("V [kt]")
-    ax1.set_ylabel("real part [1/s] (> 0 unstable)")
-    ax1.legend(fontsize=7)
+    ax1.set_xlabel("Airspeed V (kt)")
+    ax1.set_ylabel("Real part (1/s; > 0 unstable)")
+    ax1.legend(fontsize=7, loc="lower left")  # a fixed place: "best" searches every point
     ax1.set_title("lateral roots: real parts")
-    ax2.set_xlabel("V [kt]")
-    ax2.set_ylabel("damped frequency [rad/s]")
+    ax2.set_xlabel("Airspeed V (kt)")
+    ax2.set_ylabel("Damped frequency (rad/s)")
     ax2.set_title("oscillatory lateral modes")
     if ax2.has_data():
-        ax2.legend(fontsize=7)
+        ax2.legend(fontsize=7, loc="upper left")
     fig.suptitle(title, fontsize=10)
     from .plots import save_figure
     return save_figure(fig, path, dpi=100, pil_kwargs={"compress_level": 1})

@@ -53,7 +53,8 @@ import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from matplotlib.colors import FuncNorm
+from matplotlib.cm import ScalarMappable
+from matplotlib.colors import Normalize
 from matplotlib.lines import Line2D
 from matplotlib.ticker import FixedLocator, MaxNLocator  # noqa: E402
 from matplotlib.transforms import ScaledTranslation  # noqa: E402
@@ -208,9 +209,12 @@ _SOURCE_STYLE = {
 }
 _SOURCE_LABELS = {"fglinearization": "JSBSim FGLinearization"}
 _SOURCE_ORDER = ("jsbsim", "closed_form", "hawker_siddeley", "fglinearization")
-# Root markers: (marker, size, zorder); the larger squares behind the others.
-_ROOT_MARKERS = {"jsbsim": ("o", 26, 3.0), "closed_form": ("^", 22, 3.1), "fglinearization": ("s", 44, 2.9),
-                 "hawker_siddeley": ("D", 22, 3.2)}
+# Root markers: (marker, size, zorder). JSBSim's filled circles on top; the closed form's larger
+# hollow triangles and FGLinearization's hollow squares around them, so that where the sources
+# agree each marker still shows (issue 27, item 8: the closed form's hid JSBSim's).
+_ROOT_MARKERS = {"jsbsim": ("o", 20, 3.2), "closed_form": ("^", 60, 3.0), "fglinearization": ("s", 70, 2.9),
+                 "hawker_siddeley": ("D", 30, 3.1)}
+_HOLLOW_SOURCES = {"closed_form", "fglinearization"}
 _EXTRA_MARKERS = ("v", "P", "X", "*", "<", ">", "h")
 
 _V_LABEL = "Airspeed V (kt)"
@@ -388,7 +392,8 @@ def save_figure(fig, path: Path | str, **savefig_kw) -> Path:
 def _title(ax, text: str) -> None:
     # A fixed title position: matplotlib's automatic one measures every axis's
     # tick labels at draw time, a large part of the cost of a panel.
-    ax.set_title(text, y=1.0, pad=4.0)
+    # On the right: a y axis's offset ("1e-3") sits at the top left.
+    ax.set_title(text, y=1.0, pad=4.0, loc="right")
 
 
 def _sources(present: Iterable[str]) -> list[str]:
@@ -759,26 +764,39 @@ def _band_label(lo: float, hi: float) -> str:
     return f"{lo_txt}+ kt" if np.isinf(hi) else f"{lo_txt}-{hi:g} kt"
 
 
-def _speed_norm(v: np.ndarray, split_kts: Sequence[float]) -> tuple[FuncNorm, np.ndarray]:
-    """A colour scale of speed shared by the root panels, and its colour-bar ticks.
+def _speed_norm(v: np.ndarray) -> tuple[Normalize, np.ndarray]:
+    """A linear colour scale of speed shared by the root panels, from 0 kt, and its colour-bar
+    ticks (issue 27, item 8: a piecewise scale, each band an equal share, read as 0, 10, 20, 30,
+    100, 200 kt evenly spaced, which no reader expects of a colour bar)."""
+    hi = max(float(np.max(v)) if v.size else 1.0, 1.0)
+    return Normalize(vmin=0.0, vmax=hi), MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]).tick_values(0.0, hi)
 
-    Piecewise linear between the band edges, each band an equal share of the
-    colour map: one colour bar serves every panel and a speed has the same
-    colour in each, while a slow band's few speeds still span a visible range
-    of colours (a linear scale to 230 kt would draw 0-30 kt all alike).
-    """
-    lo = min(0.0, float(np.min(v))) if v.size else 0.0
-    hi = float(np.max(v)) if v.size else 1.0
-    edges = [lo] + [s for s in sorted(split_kts) if lo < s < hi] + [max(hi, lo + 1.0)]
-    edges = np.asarray(edges, dtype=float)
-    levels = np.linspace(0.0, 1.0, len(edges))
-    norm = FuncNorm((lambda x: np.interp(x, edges, levels), lambda y: np.interp(y, levels, edges)),
-                    vmin=edges[0], vmax=edges[-1])
-    ticks = set(np.round(edges, 1))
-    for a, b in zip(edges[:-1], edges[1:]):
-        ticks.update(t for t in MaxNLocator(nbins=3, steps=[1, 2, 2.5, 5, 10]).tick_values(a, b)
-                     if a + 0.15 * (b - a) < t < b - 0.15 * (b - a))
-    return norm, np.array(sorted(ticks))
+
+SLOW_FRACTION = 0.12
+"""A band's roots within this fraction of its largest magnitude (the phugoid, the slow real
+roots) get an inset of their own when they are squeezed there: in the 30+ kt band the
+short period reaches 4 rad/s and the phugoid's 0.3 rad/s is a cluster at the origin."""
+
+
+def _slow_extent(re_: np.ndarray, im: np.ndarray) -> float | None:
+    """Half the side of a square view on a band's slow roots, or None if none are squeezed
+    (fewer than 3 within :data:`SLOW_FRACTION` of the largest magnitude, or no faster root)."""
+    mag = np.hypot(re_, im)
+    if mag.size == 0 or not mag.max() > 0:
+        return None
+    slow = mag < SLOW_FRACTION * mag.max()
+    if slow.sum() < 3 or slow.all():
+        return None
+    return 1.15 * max(float(np.abs(re_[slow]).max()), float(np.abs(im[slow]).max()), 1e-3)
+
+
+def _root_scatter(ax, re_, im, v, norm, marker, size, z, hollow: bool):
+    """Roots coloured by speed: filled, or hollow with the speed's colour on the edge."""
+    if hollow:
+        return ax.scatter(re_, im, s=size, marker=marker, facecolors="none",
+                          edgecolors=plt.get_cmap("viridis")(norm(v)), linewidths=1.0, zorder=z)
+    return ax.scatter(re_, im, c=v, cmap="viridis", norm=norm, marker=marker, s=size, edgecolors="k",
+                      linewidths=0.3, zorder=z)
 
 
 @_styled
@@ -795,43 +813,59 @@ def _roots_figure(roots: pd.DataFrame, transition: str):
     markers = {s: _ROOT_MARKERS.get(s) or (next(extra, "o"), 26, 3.3) for s in sources}
     splits = ROOT_BANDS_KTS[transition]
     bands = _bands(splits)
-    nrows = (len(bands) + 1) // 2
+    # A panel per band, and one on the fastest band's slow roots when they are squeezed there
+    # (issue 27, item 8: the phugoid cluster was unreadable): (label, band index, half side).
+    panels = [(_band_label(lo, hi), i, None) for i, (lo, hi) in enumerate(bands)]
+    lo, hi = bands[-1]
+    last = ok & (v >= lo) & (v < hi)
+    zoom = _slow_extent(re_[last], im[last])
+    if zoom is not None:
+        panels.append((f"{_band_label(lo, hi)} near the origin", len(bands) - 1, zoom))
+    ncols = 3 if len(panels) == 3 else 2
+    nrows = -(-len(panels) // ncols)
     height = 4.0 * nrows + 0.9
-    fig, axs = plt.subplots(nrows, 2, figsize=(12.0, height), squeeze=False, dpi=DPI)
-    fig.subplots_adjust(left=0.07, right=0.885, bottom=0.55 / height, top=1.0 - 0.8 / height,
-                        wspace=0.22, hspace=0.32)
+    fig, axs = plt.subplots(nrows, ncols, figsize=(6.0 * ncols, height), squeeze=False, dpi=DPI)
+    fig.subplots_adjust(left=0.07 * 2 / ncols, right=1.0 - 0.115 * 2 / ncols, bottom=0.55 / height,
+                        top=1.0 - 0.8 / height, wspace=0.22, hspace=0.32)
     fig.suptitle(_figure_caption(transition, "roots"), x=0.01, ha="left", fontsize="medium")
-    norm, cticks = _speed_norm(v[ok], splits)
+    norm, cticks = _speed_norm(v[ok])
     mappable = None
-    for i, ((lo, hi), ax) in enumerate(zip(bands, axs.flat)):
+    for (label, i, half), ax in zip(panels, axs.flat):
+        lo, hi = bands[i]
         in_band = ok & (v >= lo) & (v < hi)
-        label = _band_label(lo, hi)
         for s in sources:
             sel = in_band & (src == s)
             if sel.any():
                 marker, size, z = markers[s]
-                mappable = ax.scatter(re_[sel], im[sel], c=v[sel], cmap="viridis", norm=norm, marker=marker,
-                                      s=size, edgecolors="k", linewidths=0.4, zorder=z)
+                mappable = _root_scatter(ax, re_[sel], im[sel], v[sel], norm, marker, size, z,
+                                         hollow=s in _HOLLOW_SOURCES)
         if not in_band.any():
             _no_data(ax, f"no roots at {label}")
         ax.axhline(0.0, color="0.5", linewidth=0.8)
         ax.axvline(0.0, color="0.5", linewidth=0.8)
         ax.set_xlabel("Real part (1/s)")
         ax.set_ylabel("Imaginary part (rad/s)")
-        _title(ax, f"{label} ({thesis_caption(transition, 'roots', i)})")
+        if half is None:
+            _title(ax, f"{label} ({thesis_caption(transition, 'roots', i)})")
+        else:
+            ax.set_xlim(-half, half)
+            ax.set_ylim(-half, half)
+            _title(ax, f"{label}: the phugoid and the slow real roots")
         ax.grid(True, alpha=0.3)
-    for ax in list(axs.flat)[len(bands):]:
+    for ax in list(axs.flat)[len(panels):]:
         ax.set_visible(False)
     _lean_ticks(*axs.flat)
     _fixed_axis_labels(*axs.flat, y_pt=32.0)
     if mappable is not None:
         sp = fig.subplotpars
-        cbar = fig.colorbar(mappable, cax=fig.add_axes([0.905, sp.bottom, 0.015, sp.top - sp.bottom]))
+        cbar = fig.colorbar(ScalarMappable(norm=norm, cmap="viridis"),
+                            cax=fig.add_axes([sp.right + 0.04 / ncols, sp.bottom, 0.03 / ncols, sp.top - sp.bottom]))
         cbar.set_label(_V_LABEL)
         cbar.set_ticks(FixedLocator(cticks))
-        handles = [Line2D([], [], linestyle="none", marker=markers[s][0], color="0.6", markeredgecolor="k",
-                          markeredgewidth=0.4, label=_SOURCE_STYLE.get(s, {}).get("label")
-                          or _SOURCE_LABELS.get(s, s)) for s in sources]
+        handles = [Line2D([], [], linestyle="none", marker=markers[s][0], markersize=4 if s == "jsbsim" else 7,
+                          color="0.45", markeredgecolor="0.45" if s in _HOLLOW_SOURCES else "k",
+                          markerfacecolor="none" if s in _HOLLOW_SOURCES else "0.6", markeredgewidth=0.8,
+                          label=_SOURCE_STYLE.get(s, {}).get("label") or _SOURCE_LABELS.get(s, s)) for s in sources]
         fig.legend(handles=handles, loc="upper right", bbox_to_anchor=(0.99, 1.0 - 0.28 / height),
                    ncol=len(handles), frameon=False)
     return fig

@@ -248,7 +248,7 @@ def transition_report(out: Path, title: str, options: dict, warnings: list, summ
     js = roots[(roots["source"] == "jsbsim") & (roots.get("plane", "longitudinal") == "longitudinal")]
     r.table("Longitudinal roots (JSBSim)", js[["point", "V_kts", "re", "im", "t_double_s", "t_half_s", "period_s",
                                                "mode_name"]],
-            "About the CG, stick fixed; re [1/s], im [rad/s], times [s]; a time is empty where it does not apply "
+            "About the CG, stick fixed; re (1/s), im (rad/s), times (s); a time is empty where it does not apply "
             "(a stable root does not double, an unstable one does not halve, a real one has no period).")
     r.table("Handling-qualities levels (JSBSim)", worst_level_by_speed(hq),
             "The worst level of the applied clauses at each speed and the clause that sets it "

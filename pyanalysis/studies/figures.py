@@ -31,9 +31,9 @@ from .spec import Study
 __all__ = ["sobol_indices", "sobol_warning", "sobol_warnings", "SOBOL_CONF_LIMIT", "sobol_figure", "bands_figure", "map_figure", "study_figures", "band_table",
            "table1_inside"]
 
-_LABEL = {"worst_re_per_s": "largest real root [1/s]", "worst_t_double_s": "worst time to double [s]",
-          "worst_V_kts": "speed of the worst instability [kt]", "stable_from_kts": "stable from [kt]",
-          "end_V_kts": "end speed [kt]", "max_alpha_deg": "largest alpha [deg]"}
+_LABEL = {"worst_re_per_s": "largest real root (1/s)", "worst_t_double_s": "worst time to double (s)",
+          "worst_V_kts": "speed of the worst instability (kt)", "stable_from_kts": "stable from (kt)",
+          "end_V_kts": "end speed (kt)", "max_alpha_deg": "largest alpha (deg)"}
 
 
 def _plt():
@@ -260,10 +260,10 @@ def bands_figure(study: Study, table, path) -> Path:
         unit = "1/s" if q == "max_re" else UNITS[q]
         title = "largest real root, about the CG" if q == "max_re" else \
             f"{q}, {'a.c.' if axes_ == 'body_ac' else 'CG'}"
-        ax.set_title(f"{title} [{unit}]", fontsize=9)
+        ax.set_title(f"{title} ({unit})", fontsize=9)
         ax.axhline(0.0, color="k", lw=0.4)
         ax.grid(alpha=0.3)
-        ax.set_xlabel("V [kt]", fontsize=8)
+        ax.set_xlabel("Airspeed V (kt)", fontsize=8)
         ax.tick_params(labelsize=7)
     for ax in axes.ravel()[n:]:
         ax.axis("off")
@@ -312,8 +312,8 @@ def map_figure(study: Study, map_table, path, nominal: dict | None = None) -> Pa
     bad = t[t.status != "ok"]
     if len(bad):
         ax.plot(bad[m.x], bad[m.y], "rx", ms=6, label="untrimmable")
-    ax.set_xlabel(f"{m.x} [{BY_NAME[m.x].unit}]")
-    ax.set_ylabel(f"{m.y} [{BY_NAME[m.y].unit}]")
+    ax.set_xlabel(f"{m.x} ({BY_NAME[m.x].unit})")
+    ax.set_ylabel(f"{m.y} ({BY_NAME[m.y].unit})")
     others = [n for n in study.input_names if n not in (m.x, m.y)]
     ax.set_title(f"P.1127 ({study.dataset} data set), {study.name}, {study.transition} transition\n"
                  f"others at the data set's values: {', '.join(others)}", fontsize=8)
