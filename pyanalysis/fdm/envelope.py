@@ -57,12 +57,13 @@ def envelope_warnings(tr, fdm=None) -> list:
     tr : Transition
         A flown accelerating transition.
     fdm : jsbsim.FGFDMExec, optional
-        A loaded P.1127 of the transition's data set (default: one is loaded).
+        A loaded P.1127 of the transition's data set and root (default: one is loaded).
     """
-    from ..model import control_travel
+    from ..model import control_travel, root_of
     ts = tr.timeseries
     out = [w for w in (speed_warning(float(ts.V_kts.max())),) if w]
-    lo, hi = control_travel()["stick_in"]
+    fdm = fdm if fdm is not None else load_fdm(tr.root, dataset=tr.dataset)
+    lo, hi = control_travel(root_of(fdm))["stick_in"]
     held = tr.theta_ref_deg if tr.theta_ref_deg is not None else float(ts.theta_deg.iloc[0])
     sample_s = float(np.median(np.diff(ts.t_s))) if len(ts) > 1 else 0.0
     for stop, name in ((hi, "forward"), (lo, "aft")):
@@ -73,7 +74,6 @@ def envelope_warnings(tr, fdm=None) -> list:
                        f"V = {on.V_kts.iloc[0]:.0f} kt, and was on it for about {len(on) * sample_s:.1f} s: the pitch "
                        f"control ran out (from then on the attitude was {err.min():+.1f} to {err.max():+.1f} deg from "
                        f"the held {held:.0f} deg), so the points after it are not of the transition asked for")
-    fdm = fdm if fdm is not None else load_fdm(dataset=tr.dataset)
     end = aft_end(tr, fdm)
     if end is not None and not end[1]:
         alpha_max = np.degrees(fdm["aero/alpha-max-flaps50-rad"])

@@ -72,7 +72,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError, ModelError, TrimError
-from ..model import FlightState, apply_state, load_fdm
+from ..model import FlightState, apply_state, load_fdm, root_of
 from .trim import RESIDUAL_UNITS, RESIDUALS, control_limits
 
 __all__ = [
@@ -206,7 +206,7 @@ def level_trim(fdm, V_kts: float, nozzle_deg: float = 0.0, h_ft: float = 500.0, 
         airfoils flying. The message gives the best attempt's residuals and
         the checks it failed.
     """
-    limits = control_limits()
+    limits = control_limits(root_of(fdm))
     checks = {"rpm_pct": limits["rpm_pct"], "stick_in": limits["stick_in"]}
 
     def f(x):

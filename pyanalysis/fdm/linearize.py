@@ -36,7 +36,7 @@ from dataclasses import replace
 import numpy as np
 
 from ..derivatives import CONTROL_STEPS, CONTROLS, ControlDerivatives, Derivatives, moment_about, state_derivative
-from ..model import AircraftData, FlightState, apply_state, control_travel
+from ..model import AircraftData, FlightState, apply_state, control_travel, root_of
 from ..units import IN_PER_FT
 
 __all__ = ["STEPS", "body_forces", "force_jacobian", "linearize", "linearize_at", "evaluations_per_point",
@@ -179,7 +179,7 @@ def control_jacobian(fdm, state: FlightState, inputs=tuple(CONTROLS)) -> np.ndar
         (3, n): rows X [lbf], Z [lbf], M about the CG [ft lbf] per unit input (in,
         deg, %). The FDM is left at the point.
     """
-    travel = control_travel()
+    travel = control_travel(root_of(fdm))
     cols = [state_derivative(lambda st: body_forces(fdm, st), state, name, CONTROL_STEPS[name], *travel[name])
             for name in inputs]
     apply_state(fdm, state)

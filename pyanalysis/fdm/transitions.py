@@ -32,7 +32,7 @@ import numpy as np
 
 from ..errors import InputError, ModelError, TrimError
 from ..model import (AircraftData, FlightState, aircraft_data, apply_state, throttle_norm, hover_nozzle_deg, jsbsim_root, load_fdm, neutral_stick_in,
-                     nozzle_range_deg)
+                     nozzle_range_deg, root_of, script_path)
 from ..stability import roots
 from ..units import KTS_TO_FPS
 from .lateral import lateral_control_matrix, lateral_derivatives, lateral_modes
@@ -160,6 +160,8 @@ class Transition:
         ``hold`` (the attitude hold) or ``sas``; ``trim`` for the trimmed transition.
     theta_ref_deg : float or None
         The attitude held [deg] by a flown transition; None for the trimmed one.
+    root : Path or None
+        The JSBSim root flown: the package's model, or a user's edited copy (``--root``).
     """
 
     name: str
@@ -169,6 +171,7 @@ class Transition:
     dataset: str = "independent"
     pitch_control: str = "trim"
     theta_ref_deg: float | None = None
+    root: Path | None = None
 
     @functools.cached_property
     def timeseries(self) -> "pd.DataFrame":
@@ -196,7 +199,7 @@ def _state_of(fdm) -> FlightState:
     """The FDM's current state as a FlightState with the controls frozen (q = 0: quasi-steady)."""
     return FlightState(u_fps=fdm["velocities/u-aero-fps"], w_fps=fdm["velocities/w-aero-fps"],
                        theta_deg=fdm["attitude/theta-deg"], q_rad_sec=0.0, h_ft=fdm["position/h-sl-ft"],
-                       nozzle_deg=float(np.clip(fdm["fcs/nozzle-pos-deg"], *nozzle_range_deg())),
+                       nozzle_deg=float(np.clip(fdm["fcs/nozzle-pos-deg"], *nozzle_range_deg(root_of(fdm)))),
                        stick_in=fdm["fcs/stick-pos-in"], rpm_pct=fdm["fcs/rpm-cmd-pct"],
                        flaps=fdm["fcs/flap-cmd-norm"], downwash_schedule=int(round(fdm["aero/downwash-schedule"])))
 
@@ -257,18 +260,13 @@ def linearize_point(fdm, d: AircraftData, state: FlightState, point_id: int, tar
 
 
 @functools.lru_cache(maxsize=None)
-def script_end_s(root: Path | str | None = None) -> float:
+def script_end_s() -> float:
     """End time [s] of ``scripts/accel_transition.xml``'s run: the longest transition it
-    flies (it stops earlier, when the nozzles reach 0 deg).
-
-    Parameters
-    ----------
-    root : path, optional
-        JSBSim root; default the model shipped in the package.
+    flies (it stops earlier, when the nozzles reach 0 deg). The script is the package's,
+    whatever root flies it (:func:`pyanalysis.model.script_path`).
     """
     import xml.etree.ElementTree as ET
-    root = jsbsim_root() if root is None else Path(root)
-    return float(ET.parse(root / "scripts" / "accel_transition.xml").getroot().find("run").get("end"))
+    return float(ET.parse(script_path("accel_transition.xml")).getroot().find("run").get("end"))
 
 
 MAXIMUM_RATE_DPS = 90.0
@@ -276,7 +274,8 @@ MAXIMUM_RATE_DPS = 90.0
 default rate ``fcs/nozzle-rate-dps`` (an estimate, docs/data-provenance.md; a test checks
 the two agree): faster, the script would command a rate the actuator does not have."""
 
-def minimum_rate_dps(theta_deg: float = 6.0, nozzle0_deg: float | None = None) -> float:
+def minimum_rate_dps(theta_deg: float = 6.0, nozzle0_deg: float | None = None,
+                     root: Path | str | None = None) -> float:
     """The slowest nozzle rate [deg/s] the script completes within its end time.
 
     Parameters
@@ -285,8 +284,10 @@ def minimum_rate_dps(theta_deg: float = 6.0, nozzle0_deg: float | None = None) -
         Attitude [deg] (sets the hover angle).
     nozzle0_deg : float, optional
         Start angle [deg]; default the hover angle.
+    root : path, optional
+        The JSBSim root (its engine offset sets the hover angle); default the package's model.
     """
-    start = hover_nozzle_deg(theta_deg) if nozzle0_deg is None else nozzle0_deg
+    start = hover_nozzle_deg(theta_deg, root=root) if nozzle0_deg is None else nozzle0_deg
     return start / script_end_s()
 
 
@@ -318,7 +319,7 @@ def fly_script(rate_dps: float = 3.5, rpm_pct: float = 95.0, theta_deg: float = 
     import jsbsim
 
     root = jsbsim_root() if root is None else Path(root)
-    start = hover_nozzle_deg(theta_deg) if nozzle0_deg is None else nozzle0_deg
+    start = hover_nozzle_deg(theta_deg, root=root) if nozzle0_deg is None else nozzle0_deg
     os.environ.setdefault("JSBSIM_DEBUG", "0")
     fdm = jsbsim.FGFDMExec(str(root))
     fdm.set_debug_level(0)
@@ -328,14 +329,17 @@ def fly_script(rate_dps: float = 3.5, rpm_pct: float = 95.0, theta_deg: float = 
         target = Path(scratch if out_dir is None else out_dir)
         target.mkdir(parents=True, exist_ok=True)
         fdm.set_output_path(str(target.resolve()))
-        script = root / "scripts" / "accel_transition.xml"
+        # The package's script whatever the root: JSBSim takes its aircraft (and the
+        # aircraft's hover500 initialization) from the root's aircraft/, so a user's root
+        # needs no scripts/ of its own.
+        script = script_path("accel_transition.xml")
         if dataset != "independent":  # the same script with this data set's aircraft
             from ..model.datasets import script_with_dataset
             text = script_with_dataset(script.read_text(), dataset)
             script = Path(scratch) / f"accel_transition_{dataset}.xml"
             script.write_text(text)
         from ..model.state import jsbsim_load
-        jsbsim_load(fdm.load_script, str(script), what=f"the script {script.name}")
+        jsbsim_load(fdm.load_script, str(script), what=f"the script {script.name} with the aircraft of {root}")
         if out_dir is None:
             fdm.disable_output()
         for name, value in (properties or {}).items():
@@ -396,7 +400,9 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
     progress : callable, optional
         Called with a line of progress text (e.g. :class:`pyanalysis.cli.progress.Progress`).
     root : path, optional
-        JSBSim root; default the model shipped in the package.
+        JSBSim root holding ``aircraft/``, ``engine/``, ``systems/``; default the model
+        shipped in the package. The script is the package's (:func:`pyanalysis.model.script_path`),
+        flown with the root's aircraft.
     dataset : {"independent", "reconstructed", "reconstructed-fortran"}
         The data set flown (:func:`pyanalysis.model.load_fdm`): the script is flown with
         that data set's aircraft.
@@ -419,18 +425,18 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
         raise InputError(f"pitch control must be one of {', '.join(PITCH_CONTROLS)}, got {pitch_control!r}")
     if not rate_dps > 0:
         raise InputError(f"nozzle rate must be positive, got {rate_dps:g} deg/s")
-    lo, hi = nozzle_range_deg()
+    lo, hi = nozzle_range_deg(root)
     if nozzle0_deg is not None and not lo <= nozzle0_deg <= hi:
         raise InputError(f"start nozzle angle {nozzle0_deg:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
-    start = hover_nozzle_deg(theta_deg) if nozzle0_deg is None else nozzle0_deg
+    start = hover_nozzle_deg(theta_deg, root=root) if nozzle0_deg is None else nozzle0_deg
     if start <= lo:
         raise InputError(f"start nozzle angle {start:g} deg: the nozzles are already aft, nothing to retract")
     if rate_dps > MAXIMUM_RATE_DPS:
         raise InputError(f"nozzle rate {rate_dps:g} deg/s is above {MAXIMUM_RATE_DPS:g} deg/s")
-    slowest = minimum_rate_dps(theta_deg, nozzle0_deg)
+    slowest = minimum_rate_dps(theta_deg, nozzle0_deg, root)
     if rate_dps < slowest:
         raise InputError(f"nozzle rate {rate_dps:g} deg/s is too slow: from {start:g} deg the script "
-                         f"(end time {script_end_s(root):g} s) needs at least {slowest:.3g} deg/s")
+                         f"(end time {script_end_s():g} s) needs at least {slowest:.3g} deg/s")
     rows, states = fly_script(rate_dps=rate_dps, rpm_pct=rpm_pct, theta_deg=theta_deg, nozzle0_deg=nozzle0_deg,
                               every_kts=every_kts, also_at_kts=also_at_kts, progress=progress, root=root,
                               dataset=dataset, pitch_control=pitch_control, out_dir=out_dir)
@@ -447,7 +453,7 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
     lin = load_fdm(root, dataset=dataset)
     d = aircraft_data(lin)
     tr = Transition("accelerating", rows, cross_check=cross_check, dataset=dataset,
-                    pitch_control=pitch_control, theta_ref_deg=theta_deg)
+                    pitch_control=pitch_control, theta_ref_deg=theta_deg, root=root_of(lin))
     for i, (target_kts, state) in enumerate(states):
         if progress:
             progress(f"linearizing {i + 1}/{len(states)} at {target_kts:.0f} kt")
@@ -594,8 +600,8 @@ def fly_steady(dV_fps: float = 10.0, alpha_deg: float = 6.0, h_ft: float = 500.0
         raise InputError(f"speed step must be within {lo:g} to {hi:g} ft/s, got {dV_fps:g} ft/s")
     fdm = load_fdm(root, dataset=dataset)
     d = aircraft_data(fdm)
-    tr = Transition("nonaccelerating", dataset=dataset)
-    guess = dict(rpm_pct=90.0, nozzle_deg=hover_nozzle_deg(alpha_deg), stick_in=neutral_stick_in())
+    tr = Transition("nonaccelerating", dataset=dataset, root=root_of(fdm))
+    guess = dict(rpm_pct=90.0, nozzle_deg=hover_nozzle_deg(alpha_deg, root=root), stick_in=neutral_stick_in(root))
     rows, nozzles, speeds = [], [], []
 
     def add(t):

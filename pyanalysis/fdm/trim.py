@@ -14,17 +14,23 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..errors import InputError, TrimError
-from ..model import FlightState, apply_state, control_travel
+from ..model import FlightState, apply_state, control_travel, root_of
 from ..units import KTS_TO_FPS
 
 __all__ = ["TrimError", "TrimResult", "control_limits", "trim", "state_at", "RESIDUALS", "RESIDUAL_UNITS"]
 
 
-def control_limits() -> dict:
+def control_limits(root=None) -> dict:
     """Travel of each trim control, read from systems/P1127-fcs.xml: ``rpm_pct`` [%],
     ``nozzle_deg`` [deg], ``stick_in`` [in] -> (min, max). The stick ends are where
-    Fig. 10's gearing reaches the stabilator's +12 and -10 deg."""
-    travel = control_travel()
+    Fig. 10's gearing reaches the stabilator's +12 and -10 deg.
+
+    Parameters
+    ----------
+    root : path, optional
+        The JSBSim root (:func:`pyanalysis.model.root_of` a loaded FDM); default the package's.
+    """
+    travel = control_travel(root)
     return {k: travel[k] for k in ("rpm_pct", "nozzle_deg", "stick_in")}
 
 RESIDUALS = ("accelerations/udot-ft_sec2", "accelerations/wdot-ft_sec2", "accelerations/qdot-rad_sec2")
@@ -92,7 +98,7 @@ def trim(fdm, state: FlightState, free=("rpm_pct", "nozzle_deg", "stick_in"),
     free, targets = tuple(free), tuple(targets)
     if len(free) != len(targets):
         raise InputError(f"{len(free)} free controls for {len(targets)} residuals")
-    limits = control_limits()
+    limits = control_limits(root_of(fdm))
     unknown = [c for c in free if c not in limits]
     if unknown:
         raise InputError(f"cannot trim with {unknown}: choose from {sorted(limits)}")

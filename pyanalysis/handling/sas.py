@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ModelError
-from ..model import control_travel
+from ..model import control_travel, root_of
 from .criteria import equivalent_modes
 
 __all__ = ["MARGINS", "GainSchedule", "closed_loop_matrix", "meets_margins", "design_point", "design",
@@ -138,7 +138,7 @@ def trim_map(fdm, alpha_of_V, theta_deg: float = 6.0, rpm_pct: float = 95.0, V_k
     from ..fdm.linearize import body_forces
     from ..model import FlightState
 
-    lo, hi = control_travel()["stick_in"]
+    lo, hi = control_travel(root_of(fdm))["stick_in"]
     out = np.empty((len(V_kts), len(nozzle_deg)))
     for i, V in enumerate(V_kts):
         for j, n in enumerate(nozzle_deg):
@@ -398,7 +398,7 @@ def _map_table(schedule: GainSchedule) -> str:
             f'     <tableData>\n{header}\n{rows}\n     </tableData>\n    </table>\n   </function>\n  </fcs_function>\n')
 
 
-def write_xml(schedule: GainSchedule, path: Path | str) -> Path:
+def write_xml(schedule: GainSchedule, path: Path | str, root: Path | str | None = None) -> Path:
     """Write the SAS and attitude command, with ``schedule``, as a JSBSim system.
 
     Parameters
@@ -406,9 +406,12 @@ def write_xml(schedule: GainSchedule, path: Path | str) -> Path:
     schedule : GainSchedule
     path : path
         The file (``systems/P1127-sas.xml`` of the JSBSim root).
+    root : path, optional
+        The JSBSim root the schedule was designed on (its stick travel bounds the
+        integrator); default the package's model.
     """
     V = schedule.V_kts
-    lo, hi = control_travel()["stick_in"]  # no windup beyond the stick's travel
+    lo, hi = control_travel(root)["stick_in"]  # no windup beyond the stick's travel
     notes = [{"all": "", "point": "margins met here, not at both neighbours",
               "no divergence margin": "a divergence left: no gains stabilize it"}[m] for m in schedule.met] \
         if schedule.met else None

@@ -11,11 +11,12 @@ measures); heights ``z_*_in`` are inches up from the fuselage datum line.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 import numpy as np
 
 from ..units import IN_PER_FT
-from .files import xml_table
+from .files import root_of, xml_table
 
 __all__ = ["AircraftData", "aircraft_data", "neutral_stick_in", "nozzles_from_hover_balance",
            "with_pitch_radius_of_gyration", "STATION_FORCES"]
@@ -45,7 +46,8 @@ class AircraftData:
     inches above the FDL. The thesis's arms follow: h = x_cg_in, h_nWB =
     x_ac_in, h_T = x_tail_ac_in, h_T1 = x_cold_nozzle_in, h_T2 =
     x_hot_nozzle_in, l_N = -x_intake_in, h_R2 = -x_nose_puffer_in, h_R1 =
-    x_tail_puffer_in.
+    x_tail_puffer_in. ``root`` is the JSBSim root the data were read from (the model's
+    tables, which the thesis's pipeline reads, are read from it too); None, the package's.
     """
 
     S_w_ft2: float
@@ -63,6 +65,7 @@ class AircraftData:
     stations_in: dict
     heights_in: dict
     props: dict
+    root: Path | None = None
 
     @property
     def x_tail_ac_in(self) -> float:
@@ -159,14 +162,21 @@ def aircraft_data(fdm) -> AircraftData:
         stations_in=stations,
         heights_in=heights,
         props={name: fdm[name] for name in _CONSTANTS},
+        root=root_of(fdm),
     )
 
 
-def neutral_stick_in() -> float:
+def neutral_stick_in(root: Path | str | None = None) -> float:
     """The stick [in] at which the reaction-control moment is zero: the intercept of
     Fig. 11 (the thesis's M_R = (l_s + 1.4) C_2, Sec. III), read from the table
-    ``rcs/moment-ref-lbft``. A first guess for the moment trim."""
-    _, x, y = xml_table("rcs/moment-ref-lbft")
+    ``rcs/moment-ref-lbft``. A first guess for the moment trim.
+
+    Parameters
+    ----------
+    root : path, optional
+        A JSBSim root; default the package's model.
+    """
+    _, x, y = xml_table("rcs/moment-ref-lbft", root)
     order = np.argsort(y)
     return float(np.interp(0.0, y[order], x[order]))
 

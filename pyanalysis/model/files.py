@@ -6,6 +6,11 @@ data found with :mod:`importlib.resources`), laid out as a JSBSim root:
 those folders are the repository's own top-level ones (the package folder
 links to them), so the XML is typed once and an installed copy carries it.
 
+Every reader takes a ``root``: the package's model by default, or a user's edited
+copy of ``aircraft/``, ``engine/`` and ``systems/`` (the tools' ``--root``); the
+readers handed a loaded FDM read its root (:func:`root_of`). The scripts are always
+the package's (:func:`script_path`).
+
 Nothing here parses XML at import time: each reader parses on first use and
 caches.
 """
@@ -21,7 +26,7 @@ import numpy as np
 
 from ..errors import InputError, ModelFileError
 
-__all__ = ["AIRCRAFT", "jsbsim_root", "xml_files", "xml_table", "declared", "clip_range",
+__all__ = ["AIRCRAFT", "jsbsim_root", "root_of", "script_path", "xml_files", "xml_table", "declared", "clip_range",
            "nozzle_range_deg", "rpm_range_pct", "stick_range_in", "control_travel", "xml_table2d"]
 
 AIRCRAFT = "P1127"
@@ -44,7 +49,39 @@ def jsbsim_root() -> Path:
 
 
 def _root(root) -> Path:
-    return jsbsim_root() if root is None else Path(root).resolve()
+    return jsbsim_root() if root is None else _resolved(root)
+
+
+@lru_cache(maxsize=None)
+def _resolved(root) -> Path:  # the readers below are called per table lookup: one resolve per root
+    return Path(root).resolve()
+
+
+def root_of(fdm) -> Path:
+    """The JSBSim root a loaded FDM was loaded from, resolved: every reader of the XML that
+    is handed an FDM (trim, linearization, :func:`~pyanalysis.model.apply_state`) reads the
+    model it flies, the package's or a user's edited copy (``--root``).
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+    """
+    return _resolved(fdm.get_root_dir())
+
+
+def script_path(name: str) -> Path:
+    """A JSBSim script of the package (``scripts/accel_transition.xml``, ``scripts/hover.xml``).
+
+    The scripts are the package's whatever root flies them: JSBSim resolves the script's
+    aircraft and its initialization file against the executive's root, so a user's root
+    (``--root``) needs ``aircraft/``, ``engine/`` and ``systems/`` only.
+
+    Parameters
+    ----------
+    name : str
+        The script's file name.
+    """
+    return jsbsim_root() / "scripts" / name
 
 
 def xml_files(root: Path | str | None = None) -> list[Path]:
@@ -76,6 +113,8 @@ def _parsed(root: Path) -> tuple:
             out.append((path, ET.parse(path).getroot()))
         except ET.ParseError as e:  # one line naming the file and the line, as JSBSim's
             raise ModelFileError(f"the model file {path} does not parse: {e}") from None
+        except OSError as e:  # a user's root (--root) without one of the model's files
+            raise ModelFileError(f"the model file {path} cannot be read: {e.strerror or e}") from None
     return tuple(out)
 
 
@@ -213,30 +252,55 @@ def clip_range(component: str, root: Path | str | None = None) -> tuple[float, f
     raise InputError(f"no component {component!r} with clipto limits in the model's XML")
 
 
-def nozzle_range_deg() -> tuple[float, float]:
-    """Nozzle actuator travel [deg] (systems/P1127-fcs.xml: 0 to 98.5)."""
-    return clip_range("fcs/nozzle-actuator")
+def nozzle_range_deg(root: Path | str | None = None) -> tuple[float, float]:
+    """Nozzle actuator travel [deg] (systems/P1127-fcs.xml: 0 to 98.5).
+
+    Parameters
+    ----------
+    root : path, optional
+        A JSBSim root; default :func:`jsbsim_root`.
+    """
+    return clip_range("fcs/nozzle-actuator", root)
 
 
-def rpm_range_pct() -> tuple[float, float]:
-    """Engine speed range [% of maximum] (systems/P1127-fcs.xml: 50 to 100)."""
-    return clip_range("propulsion/pegasus/rpm-pct")
+def rpm_range_pct(root: Path | str | None = None) -> tuple[float, float]:
+    """Engine speed range [% of maximum] (systems/P1127-fcs.xml: 50 to 100).
+
+    Parameters
+    ----------
+    root : path, optional
+        A JSBSim root; default :func:`jsbsim_root`.
+    """
+    return clip_range("propulsion/pegasus/rpm-pct", root)
 
 
-def stick_range_in() -> tuple[float, float]:
+def stick_range_in(root: Path | str | None = None) -> tuple[float, float]:
     """Stick travel [in]: the ends of Fig. 10's gearing table, where the tailplane
-    reaches its +12/-10 deg (systems/P1127-fcs.xml; beyond them JSBSim holds the ends)."""
-    _, x, _ = xml_table("fcs/tail-incidence-rad")
+    reaches its +12/-10 deg (systems/P1127-fcs.xml; beyond them JSBSim holds the ends).
+
+    Parameters
+    ----------
+    root : path, optional
+        A JSBSim root; default :func:`jsbsim_root`.
+    """
+    _, x, _ = xml_table("fcs/tail-incidence-rad", root)
     return float(x[0]), float(x[-1])
 
 
-def control_travel() -> dict:
+def control_travel(root: Path | str | None = None) -> dict:
     """Travel of each longitudinal control, read from systems/P1127-fcs.xml: ``stick_in``
-    [in], ``nozzle_deg`` [deg], ``rpm_pct`` [%] -> (min, max)."""
-    return {"stick_in": stick_range_in(), "nozzle_deg": nozzle_range_deg(), "rpm_pct": rpm_range_pct()}
+    [in], ``nozzle_deg`` [deg], ``rpm_pct`` [%] -> (min, max).
+
+    Parameters
+    ----------
+    root : path, optional
+        A JSBSim root; default :func:`jsbsim_root`.
+    """
+    return {"stick_in": stick_range_in(root), "nozzle_deg": nozzle_range_deg(root), "rpm_pct": rpm_range_pct(root)}
 
 
-def hover_nozzle_deg(theta_deg: float, engine_offset_deg: float | None = None) -> float:
+def hover_nozzle_deg(theta_deg: float, engine_offset_deg: float | None = None,
+                     root: Path | str | None = None) -> float:
     """Nozzle angle [deg] that points the thrust straight down: 90 - theta - theta_0T, the
     one place the rule is written (the FDM's hover, the thesis port's start).
 
@@ -247,6 +311,8 @@ def hover_nozzle_deg(theta_deg: float, engine_offset_deg: float | None = None) -
     engine_offset_deg : float, optional
         The engine's offset theta_0T [deg]; default the one declared in ``systems/Pegasus.xml``
         (a data set's own, ``AircraftData.prop("propulsion/pegasus/engine-offset-deg")``, if given).
+    root : path, optional
+        The JSBSim root whose ``systems/Pegasus.xml`` declares the offset; default :func:`jsbsim_root`.
     """
-    offset = declared("propulsion/pegasus/engine-offset-deg") if engine_offset_deg is None else engine_offset_deg
+    offset = declared("propulsion/pegasus/engine-offset-deg", root) if engine_offset_deg is None else engine_offset_deg
     return 90.0 - theta_deg - offset

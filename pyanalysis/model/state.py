@@ -7,6 +7,7 @@ Conventions: body axes x forward, z down; angles in names say their unit
 from __future__ import annotations
 
 import os
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -14,7 +15,7 @@ import numpy as np
 
 from ..errors import InputError, ModelFileError
 from ..units import KTS_TO_FPS
-from .files import jsbsim_root, nozzle_range_deg
+from .files import jsbsim_root, nozzle_range_deg, root_of
 
 __all__ = ["FlightState", "load_fdm", "apply_state", "throttle_norm"]
 
@@ -133,14 +134,55 @@ def jsbsim_load(load, *args, what: str) -> None:
         Its arguments.
     what : str
         What is being loaded, for the message.
+
+    Notes
+    -----
+    JSBSim prints why a load failed on the process's own stdout (a file it cannot open, the
+    line that names it) and returns False, whatever its debug level: a broken model in a
+    user's ``--root`` printed a dozen lines around the tool's one. Its output during the
+    load is caught at the file-descriptor level and, if the load fails, becomes the
+    message's end; a load that succeeds has it passed on unchanged.
     """
     try:
-        ok = load(*args)
+        with _jsbsim_output() as said:
+            ok = load(*args)
     except Exception as e:  # JSBSim raises its own LogExceptionError (and others) with file and line
         text = " ".join(str(e).split())
         raise ModelFileError(f"JSBSim could not load {what}: {text}") from None
     if not ok:
-        raise ModelFileError(f"JSBSim could not load {what}")
+        lines = list(dict.fromkeys(" ".join(ln.split()) for ln in said[0].splitlines() if ln.strip()))
+        raise ModelFileError(f"JSBSim could not load {what}" + (f": {'; '.join(lines)}" if lines else ""))
+    if said[0]:
+        sys.stdout.write(said[0])
+
+
+class _jsbsim_output:
+    """Catch what C++ writes on file descriptors 1 and 2 (JSBSim's messages) while the
+    block runs; ``said[0]`` holds it afterwards."""
+
+    def __enter__(self) -> list:
+        import tempfile
+        self.said = [""]
+        sys.stdout.flush()
+        sys.stderr.flush()
+        self.file = tempfile.TemporaryFile(mode="w+b")
+        self.saved = [os.dup(1), os.dup(2)]
+        os.dup2(self.file.fileno(), 1)
+        os.dup2(self.file.fileno(), 2)
+        return self.said
+
+    def __exit__(self, *exc) -> bool:
+        import ctypes
+        try:
+            ctypes.CDLL(None).fflush(None)  # C stdio's buffer (std::cout's, synced) into the file
+        finally:
+            for fd, saved in zip((1, 2), self.saved):
+                os.dup2(saved, fd)
+                os.close(saved)
+        self.file.seek(0)
+        self.said[0] = self.file.read().decode(errors="replace")
+        self.file.close()
+        return False
 
 
 def load_fdm(root: Path | str | None = None, dt: float = 1.0 / 120.0, dataset: str = "independent"):
@@ -149,8 +191,9 @@ def load_fdm(root: Path | str | None = None, dt: float = 1.0 / 120.0, dataset: s
     Parameters
     ----------
     root : path, optional
-        JSBSim root directory holding ``aircraft/``, ``engine/``, ``systems/``;
-        default the model shipped in the package (:func:`jsbsim_root`).
+        JSBSim root directory holding ``aircraft/``, ``engine/``, ``systems/`` (a user's
+        edited copy of the model, say); default the model shipped in the package
+        (:func:`jsbsim_root`).
     dt : float
         Integration time step [s].
     dataset : {"independent", "reconstructed", "reconstructed-fortran"}
@@ -208,7 +251,7 @@ def apply_state(fdm, state: FlightState) -> None:
     pyanalysis.errors.InputError
         If the nozzle angle is outside the actuator's travel (a ValueError).
     """
-    lo, hi = nozzle_range_deg()
+    lo, hi = nozzle_range_deg(root_of(fdm))
     if not lo <= state.nozzle_deg <= hi:
         raise InputError(f"nozzle angle {state.nozzle_deg:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
     fdm.reset_to_initial_conditions(0)

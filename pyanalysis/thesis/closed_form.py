@@ -157,7 +157,7 @@ def control_derivatives(state: FlightState, d: AircraftData, rho: float) -> Cont
     ControlDerivatives
         Body axes, about the CG.
     """
-    travel = control_travel()
+    travel = control_travel(d.root)
     def forces(st):
         fm = evaluate(st, d, rho)
         return np.array([fm.X, fm.Z, fm.M(d.x_cg_in, d.z_cg_in)])

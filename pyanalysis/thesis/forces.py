@@ -24,7 +24,7 @@ from ..units import IN_PER_FT
 __all__ = ["Component", "ForceModel", "evaluate", "pegasus", "table", "table_slope"]
 
 
-def table(name: str, x: float) -> float:
+def table(name: str, x: float, root=None) -> float:
     """Value of the model's table ``name`` at ``x`` (linear, ends held, as JSBSim).
 
     Parameters
@@ -33,12 +33,14 @@ def table(name: str, x: float) -> float:
         The table's function name in the XML (:func:`pyanalysis.model.xml_table`).
     x : float
         The independent variable, in the table's unit.
+    root : path, optional
+        The JSBSim root whose XML holds the table (``AircraftData.root``); default the package's.
     """
-    _, xs, ys = xml_table(name)
+    _, xs, ys = xml_table(name, root)
     return float(np.interp(x, xs, ys))
 
 
-def table_slope(name: str, x: float) -> float:
+def table_slope(name: str, x: float, root=None) -> float:
     """Slope d(table)/dx at ``x``: the segment's slope (the mean of the two at a breakpoint).
 
     Parameters
@@ -47,8 +49,10 @@ def table_slope(name: str, x: float) -> float:
         The table's function name in the XML.
     x : float
         The independent variable, in the table's unit.
+    root : path, optional
+        As :func:`table`.
     """
-    _, xs, ys = xml_table(name)
+    _, xs, ys = xml_table(name, root)
     h = 1e-7 * max(1.0, abs(x))
     return float((np.interp(x + h, xs, ys) - np.interp(x - h, xs, ys)) / (2 * h))
 
@@ -199,10 +203,11 @@ def evaluate(state: FlightState, d: AircraftData, rho: float, alphadot: float = 
     deg = 180.0 / np.pi  # tables in wing alpha, deg: slopes per deg -> per rad
     C_L = flying * (cl0 + a_wb * alpha)
     C_La = flying * a_wb
-    C_Di = (1 - f) * table("aero/cdi-wb-flaps0", aw) + f * table("aero/cdi-wb-flaps50", aw)
-    C_Dia = deg * ((1 - f) * table_slope("aero/cdi-wb-flaps0", aw) + f * table_slope("aero/cdi-wb-flaps50", aw))
-    C_D = table("aero/cd0-wb", V) + f * p("aero/dcd-min-flaps50") + flying * C_Di
-    C_DV = table_slope("aero/cd0-wb", V)
+    C_Di = (1 - f) * table("aero/cdi-wb-flaps0", aw, d.root) + f * table("aero/cdi-wb-flaps50", aw, d.root)
+    C_Dia = deg * ((1 - f) * table_slope("aero/cdi-wb-flaps0", aw, d.root)
+                   + f * table_slope("aero/cdi-wb-flaps50", aw, d.root))
+    C_D = table("aero/cd0-wb", V, d.root) + f * p("aero/dcd-min-flaps50") + flying * C_Di
+    C_DV = table_slope("aero/cd0-wb", V, d.root)
     C_Da = flying * C_Dia
     C_M = flying * f * p("aero/cm-ac-flaps50")
     C_Ma = 0.0  # about the a.c. the flap moment does not vary with alpha (errata E8)
@@ -219,11 +224,11 @@ def evaluate(state: FlightState, d: AircraftData, rho: float, alphadot: float = 
     # --- tail (Sec. III C_LT, downwash schedules; Sec. IV Z_q, Z_wdot) ---
     noz = state.nozzle_deg
     sched = "steady" if state.downwash_schedule == 1 else "accel"
-    eps0 = np.radians(p("aero/downwash-eps-max-deg")) * table(f"aero/downwash-eps0-norm-{sched}", noz)
-    deda = table(f"aero/downwash-deda-shape-{sched}", noz) + \
-        p("aero/downwash-deda-conventional") * table("aero/downwash-conventional-weight", noz)
+    eps0 = np.radians(p("aero/downwash-eps-max-deg")) * table(f"aero/downwash-eps0-norm-{sched}", noz, d.root)
+    deda = table(f"aero/downwash-deda-shape-{sched}", noz, d.root) + \
+        p("aero/downwash-deda-conventional") * table("aero/downwash-conventional-weight", noz, d.root)
     stick = state.stick_in
-    i_t = table("fcs/tail-incidence-rad", stick)
+    i_t = table("fcs/tail-incidence-rad", stick, d.root)
     alpha_t = (1 - deda) * alpha + i_t - eps0
     sat, cat = np.sin(alpha_t), np.cos(alpha_t)
     a_T = flying * p("aero/a-t-per-rad")
@@ -242,7 +247,7 @@ def evaluate(state: FlightState, d: AircraftData, rho: float, alphadot: float = 
         Z_a_V=-half_rhoV * S_T * e * (a_T * cat - C_LT * sat))
 
     # --- Pegasus (Sec. III; App. B, C) ---
-    N = float(np.clip(state.rpm_pct, *rpm_range_pct()))
+    N = float(np.clip(state.rpm_pct, *rpm_range_pct(d.root)))
     T1, T2, W_a = pegasus(V, N, d)
     dV = 1e-4
     T1p, T2p, Wp = pegasus(V + dV, N, d)
@@ -258,7 +263,7 @@ def evaluate(state: FlightState, d: AircraftData, rho: float, alphadot: float = 
     bleed = max(0.0, 1 - p("rcs/bleed-rpm-coefficient") * (1 - N / 100.0)) * \
         min(1.0, noz / p("rcs/full-bleed-nozzle-deg"))
     bleed_ref = 1 - p("rcs/bleed-rpm-coefficient") * (1 - p("rcs/reference-rpm-pct") / 100.0)
-    M_R = table("rcs/moment-ref-lbft", stick) * bleed / bleed_ref
+    M_R = table("rcs/moment-ref-lbft", stick, d.root) * bleed / bleed_ref
     x_n, x_tp = d.stations_in["nose_puffer"], d.stations_in["tail_puffer"]
     F_R2 = max(M_R, 0.0) / ((d.x_cg_in - x_n) / IN_PER_FT)
     F_R1 = max(-M_R, 0.0) / ((x_tp - d.x_cg_in) / IN_PER_FT)
@@ -307,7 +312,7 @@ def pegasus(V: float, rpm_pct: float, d: AircraftData) -> tuple[float, float, fl
     p = d.prop
     T1s = p("propulsion/pegasus/thrust-cold-ref-static-lbf")
     T2s = p("propulsion/pegasus/thrust-hot-ref-static-lbf")
-    T1_95 = T1s + table("propulsion/pegasus/thrust-cold-ref-lbf", V)
+    T1_95 = T1s + table("propulsion/pegasus/thrust-cold-ref-lbf", V, d.root)
     T2_95 = T2s + p("propulsion/pegasus/thrust-hot-speed-slope-lbf_fps") * V
     T = max(0.0, T1_95 + T2_95 + (rpm_pct - p("propulsion/pegasus/rpm-ref-pct")) / 100.0
             * (T1s + T2s) / p("propulsion/pegasus/rpm-span-zero-thrust"))

@@ -133,7 +133,7 @@ def moment_trim_stick(state: FlightState, d: AircraftData, rho: float) -> tuple[
     rho : float
         Air density [slug/ft^3].
     """
-    lo, hi = stick_range_in()
+    lo, hi = stick_range_in(d.root)
 
     def M(stick):
         return evaluate(replace(state, stick_in=stick), d, rho).M(d.x_cg_in, d.z_cg_in)
@@ -227,7 +227,7 @@ def accelerating(d: AircraftData, theta_deg: float = 6.0, rpm_pct: float = 95.0,
     th = np.radians(theta_deg)
     u_x = w_z = 0.0  # Earth axes: forward, down [ft/s]
     t, out = 0.0, []
-    stick = neutral_stick_in()
+    stick = neutral_stick_in(d.root)
     while True:
         V = np.hypot(u_x, w_z)
         gamma = np.arctan2(-w_z, u_x) if V > 0 else 0.0
@@ -278,8 +278,8 @@ def nonaccelerating(d: AircraftData, alpha_deg: float = 6.0, dV_fps: float = 10.
     rho = isa_density(h_ft)
     a = np.radians(alpha_deg)
     W = d.mass_slug * G_FPS2
-    lim = [rpm_range_pct(), nozzle_range_deg(), stick_range_in()]
-    x = np.array([90.0, 90.0 - alpha_deg, neutral_stick_in()])
+    lim = [rpm_range_pct(d.root), nozzle_range_deg(d.root), stick_range_in(d.root)]
+    x = np.array([90.0, 90.0 - alpha_deg, neutral_stick_in(d.root)])
     out = []
     for V in np.arange(0.0, V_max_fps + dV_fps / 2, dV_fps):
         base = FlightState(u_fps=V * np.cos(a), w_fps=V * np.sin(a), theta_deg=alpha_deg, flaps=1.0,
