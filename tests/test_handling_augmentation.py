@@ -144,3 +144,12 @@ def test_lateral_level_1_from_v_con_with_the_augmentation(request, fdm, which):
                 judged += 1
                 assert row["level"] == 1, (which, p.V_kts, row)
     assert judged >= 4  # the Dutch roll's three and 3.3.1.4 at least
+
+
+def test_the_committed_lateral_sas_file_is_what_the_design_writes_byte_for_byte(fdm, tmp_path):
+    """Issue 27, item 9, bookkeeping of a generated file: writing the lateral design again
+    gives the committed systems/P1127-lateral-sas.xml byte for byte."""
+    from pyanalysis.model import jsbsim_root
+    out = L.write_xml(L.design(fdm), tmp_path / "P1127-lateral-sas.xml")
+    assert out.read_bytes() == (jsbsim_root() / "systems" / "P1127-lateral-sas.xml").read_bytes(), \
+        "run python -m pyanalysis lateral-sas"

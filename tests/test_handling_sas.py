@@ -90,3 +90,14 @@ def test_the_sas_in_jsbsim_is_the_designed_loop(fdm, steady):
             assert err <= 0.05, (p.V_kts, k, err)
         checked += 1
     assert checked >= 3
+
+
+def test_the_committed_sas_file_is_what_the_design_writes_byte_for_byte(tmp_path, schedule):
+    """Issue 27, item 9, bookkeeping of a generated file: writing the design again gives the
+    committed systems/P1127-sas.xml byte for byte (it differed in a last digit, the 250 kt trim
+    map's -1.73250 against -1.73251: the file was written before a later model change)."""
+    from pyanalysis.handling.sas import write_xml
+    from pyanalysis.model import jsbsim_root
+    out = write_xml(schedule, tmp_path / "P1127-sas.xml")
+    assert out.read_bytes() == (jsbsim_root() / "systems" / "P1127-sas.xml").read_bytes(), \
+        "run python scripts/design_sas.py"

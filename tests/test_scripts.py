@@ -103,3 +103,16 @@ def test_bad_arguments_get_one_line(tmp_path, args, message):
     r = subprocess.run([sys.executable, str(REPO_ROOT / "scripts" / argv[0]), *argv[1:]], capture_output=True,
                        text=True)
     assert r.returncode == 2 and message in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
+
+
+@pytest.mark.parametrize("args, named", [
+    (("export_derivatives.py", "--transition", "accelerating", "--out", "/proc/p1127-x.csv"),
+     "--out /proc/p1127-x.csv: its folder /proc cannot be written"),
+    (("validate_table1.py", "--out", "/proc/p1127-x.md"), "--out /proc/p1127-x.md: its folder /proc cannot be written"),
+    (("accel_transition.py", "--out", "/proc/p1127-x"), "--out /proc/p1127-x cannot be written"),
+], ids=lambda a: " ".join(a) if isinstance(a, tuple) else "")
+def test_an_unwritable_output_is_named_as_given(args, named, tmp_path):
+    """Issue 27, item 9: the refusal names the path as given, then its folder (``--out
+    /proc/x.csv`` was refused as ``--out /proc``)."""
+    out = _run(SCRIPTS / args[0], *args[1:], cwd=tmp_path)
+    assert out.returncode == 2 and named in out.stderr, out.stderr
