@@ -33,6 +33,19 @@ def test_readme_python_example_runs_and_agrees_with_itself(capsys):
     assert "short period" in capsys.readouterr().out
 
 
+def test_readme_example_prints_what_its_comments_show(capsys):
+    """Issue 27, item 7: every example shows its expected output. Each ``# ->`` line of the
+    example is what the print above it prints, in order, character for character (the values
+    are rounded in the example to what is reproducible: 2 decimals of a trim converged to
+    1e-6)."""
+    block = _block()
+    expected = [ln.split("# -> ", 1)[1] for ln in block.splitlines() if ln.startswith("# -> ")]
+    assert len(expected) >= 4
+    exec(compile(block, "README.md", "exec"), {})
+    printed = capsys.readouterr().out.splitlines()
+    assert printed == expected
+
+
 def test_readme_python_snippet_starts_in_the_hover():
     """The README's "Load it from Python" snippet leaves the aircraft at the hover initial
     condition (500 ft, attitude 6 deg), not on the ground."""
@@ -57,3 +70,17 @@ def test_readme_load_snippet_is_quiet_and_prints_what_it_says():
     assert out.returncode == 0, out.stderr[-1000:]
     lines = [ln for ln in out.stdout.splitlines() if ln.strip()]
     assert lines == [expected], out.stdout[:2000]
+
+
+def test_quick_start_shows_what_the_main_job_prints(tmp_path, capsys):
+    """Issue 27, item 7: the Quick start shows the main job's output; its summary lines are
+    what the default run prints, line for line (the last, "wrote ...", abridged in the README,
+    is checked for its folder and its figures)."""
+    from pyanalysis.cli import accel_transition
+    text = (REPO_ROOT / "README.md").read_text()
+    block = re.search(r"It prints:\n\n```text\n(.*?)```", text, re.S).group(1).splitlines()
+    assert accel_transition.main(["--out", str(tmp_path / "accel_transition"), "--quiet"]) == 0
+    printed = capsys.readouterr().out.splitlines()
+    assert printed[:-1] == block[:-1]
+    assert printed[-1].startswith(f"wrote {tmp_path / 'accel_transition'}/ (timeseries.csv, derivatives.csv, ")
+    assert block[-1].startswith("wrote out/accel_transition/ (") and "figures/" in printed[-1]
