@@ -16,7 +16,8 @@ from pathlib import Path
 
 from ..errors import ModelError
 
-__all__ = ["OneLineParser", "figures_option", "path_arg", "positive", "run", "writable_folder"]
+__all__ = ["OneLineParser", "figures_option", "model_root", "path_arg", "positive", "root_label", "root_option", "run",
+           "writable_folder"]
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -117,6 +118,82 @@ def path_arg(name: str):
             raise argparse.ArgumentTypeError(f"{name} must name a path, got {text!r}")
         return Path(text)
     return parse
+
+
+ROOT_HELP = ("a JSBSim root holding an edited copy of the model's aircraft/, engine/ and systems/ "
+             "(default: the model shipped in the package)")
+"""``--root``'s help, the same on every tool that takes it."""
+
+
+def root_option(ap: argparse.ArgumentParser, refused: str | None = None) -> None:
+    """``--root DIR``, the same on every tool (issue 27): fly a user's edited copy of the model.
+    Check it after parsing with :func:`model_root`.
+
+    Parameters
+    ----------
+    ap : argparse.ArgumentParser
+    refused : str, optional
+        Why this tool does not take a root (its help says so, and :func:`model_root`
+        refuses one in one line); None for a tool that flies it.
+    """
+    text = (f"{ROOT_HELP}; the package's scripts fly DIR's aircraft, DIR needs no scripts/" if refused is None
+            else f"not taken by this tool: {refused}")
+    ap.add_argument("--root", type=path_arg("--root"), default=None, metavar="DIR", help=text)
+
+
+def model_root(ap: argparse.ArgumentParser, root: Path | None, dataset: str = "independent",
+               refused: str | None = None) -> Path | None:
+    """Check ``--root`` before any work: DIR holds the data set's aircraft file
+    (``aircraft/P1127/P1127.xml`` for the independent one), ``engine/`` and ``systems/``;
+    else exit 2 with one line. A model that is there and fails to load is a
+    :class:`~pyanalysis.errors.ModelError` later (one line, exit 1, :func:`run`).
+
+    Parameters
+    ----------
+    ap : argparse.ArgumentParser
+        The tool's parser.
+    root : Path or None
+        ``args.root``.
+    dataset : str
+        The data set flown (:mod:`pyanalysis.model.datasets`): its aircraft must be in DIR.
+    refused : str, optional
+        As :func:`root_option`: any DIR is refused with this reason.
+
+    Returns
+    -------
+    Path or None
+        DIR resolved (the manifest and the report name it so), or None without ``--root``.
+    """
+    if root is None:
+        return None
+    if refused is not None:
+        ap.error(f"--root {root}: not taken by this tool: {refused}")
+    from ..model.datasets import aircraft_name
+    if not root.is_dir():
+        ap.error(f"--root {root}: {'is a file, not a folder' if root.exists() else 'no such folder'}")
+    name = aircraft_name(dataset)
+    parts = {f"aircraft/{name}/{name}.xml": (root / "aircraft" / name / f"{name}.xml").is_file(),
+             "engine/": (root / "engine").is_dir(), "systems/": (root / "systems").is_dir()}
+    missing = [part for part, there in parts.items() if not there]
+    if missing:
+        ap.error(f"--root {root}: not a JSBSim root of the P.1127: no {', no '.join(missing)} (copy aircraft/, engine/ "
+                 "and systems/ from the folder `python -m pyanalysis root` prints)")
+    return root.resolve()
+
+
+def root_label(root: Path | str | None) -> str:
+    """The model a run flew, as its outputs name it: ``the shipped model``, or DIR with
+    ``(not the shipped model)``.
+
+    Parameters
+    ----------
+    root : path or None
+        ``--root``, checked (:func:`model_root`).
+    """
+    from ..model import jsbsim_root
+    if root is None or Path(root).resolve() == jsbsim_root():
+        return "the shipped model"
+    return f"{root} (not the shipped model)"
 
 
 def writable_file(ap: argparse.ArgumentParser, option: str, path: Path) -> Path:

@@ -14,7 +14,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import OneLineParser, figures_option, path_arg, positive, run, writable_folder
+from . import OneLineParser, figures_option, model_root, path_arg, positive, root_label, root_option, run, writable_folder
 
 PROG = "accel_transition.py"
 
@@ -123,6 +123,7 @@ def parser() -> OneLineParser:
                          "speeds (the fglinearization rows of roots.csv): off by default, it is several times "
                          "the cost of the rest of the run")
     figures_option(ap, "the figures into OUT/figures, embedded in report.html")
+    root_option(ap)
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     return ap
 
@@ -140,7 +141,8 @@ def main(argv=None) -> int:
 
     ap = parser()
     args = ap.parse_args(argv)
-    lo, hi = nozzle_range_deg()
+    args.root = model_root(ap, args.root, args.dataset)
+    lo, hi = nozzle_range_deg(args.root)
     if args.nozzle0 is not None and not lo <= args.nozzle0 <= hi:
         ap.error(f"--nozzle0 {args.nozzle0:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
     frame_deg = args.rate / 120.0  # what the nozzles retract in one of JSBSim's frames
@@ -149,7 +151,7 @@ def main(argv=None) -> int:
                  f"{frame_deg:.3g} deg to retract at {args.rate:g} deg/s)")
     if args.rate > MAXIMUM_RATE_DPS:
         ap.error(f"--rate {args.rate:g} deg/s is above {MAXIMUM_RATE_DPS:g} deg/s, the nozzle drive's rate")
-    slowest = minimum_rate_dps(nozzle0_deg=args.nozzle0)
+    slowest = minimum_rate_dps(nozzle0_deg=args.nozzle0, root=args.root)
     if args.rate < slowest:
         ap.error(f"--rate {args.rate:g} deg/s is too slow: the script runs at most its end time, "
                  f"which needs at least {slowest:.3g} deg/s from this start angle")
@@ -164,7 +166,7 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     progress = Progress(PROG, enabled=not args.quiet)
     flight = dict(rate_dps=args.rate, nozzle0_deg=args.nozzle0, progress=progress, dataset=args.dataset,
-                  pitch_control=args.pitch_control)
+                  pitch_control=args.pitch_control, root=args.root)
     if args.cross_check:
         # JSBSim's own linearizer runs in the background while the tables and figures
         # are made; its roots join roots.csv.
@@ -179,7 +181,7 @@ def main(argv=None) -> int:
         from ..handling import levels  # noqa: F401
         from ..report import export, lateral, run_report  # noqa: F401
         from ..model import load_fdm
-        fdm = load_fdm(dataset=args.dataset)  # the SAS gains' and the envelope check's, while waiting
+        fdm = load_fdm(args.root, dataset=args.dataset)  # the SAS gains' and the envelope check's, while waiting
         if args.figures:  # matplotlib's import, about as long as the flight, inherited by the forked writer
             from ..report import lateral, plots  # noqa: F401,F811
         tr = wait()
@@ -209,7 +211,7 @@ def _write_flight(args, out, tr, ds: str) -> None:
     write_csv(tr.timeseries, out / "timeseries.csv", TIMESERIES_UNITS, f"{ds} accelerating transition in JSBSim")
     write_csv(control_table(tr.points), out / "control_derivatives.csv", CONTROL_UNITS,
               f"{ds} accelerating transition: control derivatives")
-    write_csv(nondimensional_table(tr.points, aircraft_data(load_fdm(dataset=args.dataset))),
+    write_csv(nondimensional_table(tr.points, aircraft_data(load_fdm(args.root, dataset=args.dataset))),
               out / "derivatives_nondimensional.csv", NONDIMENSIONAL_UNITS,
               f"{ds} accelerating transition: the derivatives as coefficient derivatives")
     write_csv(mode_shape_table(tr.points), out / "mode_shapes.csv", MODE_SHAPE_UNITS,
@@ -254,7 +256,7 @@ def _write_rest(args, out, tr, progress, t0, fdm, shown, ds, flight_tables) -> i
                                  hq_table, root_table, table1_markdown, write_csv)
     derivs = pd.concat([derivative_table(tr.points), hawker_siddeley_table(tr.points)], ignore_index=True)
     if fdm is None:
-        fdm = load_fdm(dataset=args.dataset)  # for the SAS gains and the end's envelope check
+        fdm = load_fdm(args.root, dataset=args.dataset)  # for the SAS gains and the end's envelope check
     from ..handling.levels import transition_levels
     hq = hq_table(transition_levels(tr, fdm))
     write_csv(hq, out / "handling_qualities.csv", HQ_UNITS,
@@ -288,11 +290,13 @@ def _write_rest(args, out, tr, progress, t0, fdm, shown, ds, flight_tables) -> i
                       {"tool": PROG, "data set": args.dataset, "nozzle rate (deg/s)": args.rate,
                        "start nozzle angle (deg)": "the hover trim's" if args.nozzle0 is None else args.nozzle0, "pitch control": args.pitch_control,
                        "closed form's form": "derived", "FGLinearization cross-check": args.cross_check,
-                       "figures": args.figures},
+                       "figures": args.figures, "model root": root_label(args.root)},
                       warnings, text, derivs, roots, hq, figures=tuple(FIGURE_CAPTIONS) if args.figures else ())
     progress.done()
     for warning in warnings:
         print(f"{PROG}: warning: {warning}", file=sys.stderr)
+    if root_label(args.root) != root_label(None):
+        print(f"model: {root_label(args.root)}")
     print(f"data set: {args.dataset}; pitch control: {args.pitch_control}")
     print(text)
     print(f"wrote {shown or out}/ (timeseries.csv, derivatives.csv, control_derivatives.csv, handling_qualities.csv, roots.csv, "

@@ -15,12 +15,17 @@ import sys
 import time
 from pathlib import Path
 
-from . import OneLineParser, count, figures_option, path_arg, run, writable_folder
+from . import OneLineParser, count, figures_option, model_root, path_arg, root_option, run, writable_folder
 
 PROG = "design_study.py"
 
 MAX_SAMPLES = 2_000_000
 """The most samples one study runs (a grid of 10 inputs at 5 points is about 10^7)."""
+
+ROOT_REFUSED = ("a study's store is fingerprinted on its study file, not on a model folder (a resumed study could "
+                "mix two models), and a Dask cluster's workers load the model installed with the package; vary the "
+                "inputs in the study file (pyanalysis.studies.inputs), or install the edited model as the package")
+"""Why ``--root`` is refused here (:func:`pyanalysis.cli.root_option`)."""
 
 _ADDRESS = re.compile(r"^(tcp|tls|inproc|ucx)://[^\s:/]+(:\d{1,5})?$")
 
@@ -48,6 +53,7 @@ def parser() -> OneLineParser:
     ap.add_argument("--limit", type=_count("--limit"), default=None,
                     help="evaluate at most this many of the remaining samples, then stop (rerun to resume)")
     figures_option(ap)
+    root_option(ap, refused=ROOT_REFUSED)
     ap.add_argument("--quiet", action="store_true", help="no progress bar")
     ap.add_argument("--page", action="store_true",
                     help="run (or resume) the example studies of studies/ into out/studies/ and regenerate "
@@ -78,6 +84,7 @@ def main(argv=None) -> int:
 
     ap = parser()
     args = ap.parse_args(argv)
+    model_root(ap, args.root, refused=ROOT_REFUSED)
     scheduler = _check_scheduler(ap, args.scheduler)
     if args.page:
         if args.study is not None or args.samples is not None or args.limit is not None:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from . import OneLineParser, path_arg, positive, run, writable_folder
+from . import OneLineParser, model_root, path_arg, positive, root_label, root_option, run, writable_folder
 
 PROG = "export_derivatives.py"
 
@@ -44,7 +44,9 @@ def main(argv=None) -> int:
     ap.add_argument("--form", choices=["derived", "printed", "fortran"], default="derived",
                     help="the form of the closed form: derived exactly (default; what the FDM computes), "
                          "Sec. IV as printed, or as the Appendix B program computed it (docs/errata.md)")
+    root_option(ap)
     args = ap.parse_args(argv)
+    args.root = model_root(ap, args.root, args.dataset)
     # An option of the other transition would be ignored, and the file would not be what was asked.
     other = {"accelerating": ("--dv",), "nonaccelerating": ("--dt", "--rate")}[args.transition]
     given = [o for o in other if getattr(args, o[2:]) is not None]
@@ -53,7 +55,7 @@ def main(argv=None) -> int:
                  f"{'nonaccelerating' if args.transition == 'accelerating' else 'accelerating'} transition only, "
                  f"not the {args.transition} one")
     from ..fdm.transitions import DV_RANGE_FPS, MAXIMUM_RATE_DPS, minimum_rate_dps
-    limits = {"--dt": (args.dt, DT_RANGE_S, "s"), "--rate": (args.rate, (minimum_rate_dps(), MAXIMUM_RATE_DPS), "deg/s"),
+    limits = {"--dt": (args.dt, DT_RANGE_S, "s"), "--rate": (args.rate, (minimum_rate_dps(root=args.root), MAXIMUM_RATE_DPS), "deg/s"),
               "--dv": (args.dv, DV_RANGE_FPS, "ft/s")}
     for option, (value, (lo, hi), unit) in limits.items():
         if value is not None and not lo <= value <= hi:
@@ -73,10 +75,13 @@ def main(argv=None) -> int:
     from ..report.export import ROOT_UNITS, UNITS, derivative_table, root_table, with_form, write_csv
     from ..thesis.transitions import accelerating, nonaccelerating
 
-    d = aircraft_data(load_fdm(dataset=args.dataset))
+    d = aircraft_data(load_fdm(args.root, dataset=args.dataset))  # its root's tables too (AircraftData.root)
     pts = (accelerating if args.transition == "accelerating" else nonaccelerating)(d, **kwargs)
     title = (f"P.1127 ({args.dataset} data set) {args.transition} transition, closed-form derivatives "
              f"(GAM/AE/68-11 Sec. IV, {args.form} form)")
+    if root_label(args.root) != root_label(None):
+        title += f"; model: {root_label(args.root)}"
+        print(f"model: {root_label(args.root)}")
     write_csv(derivative_table(pts), args.out, with_form(UNITS, args.form), title)
     import sys
     from ..fdm.envelope import speed_warning

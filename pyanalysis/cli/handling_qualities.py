@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from . import OneLineParser, checkout_root, figures_option, path_arg, run, writable_folder
+from . import OneLineParser, checkout_root, figures_option, model_root, path_arg, root_label, root_option, run, writable_folder
 
 PROG = "handling_qualities.py"
 
@@ -18,7 +18,7 @@ OTHER_RATES_DPS = (1.5, 7.0)
 """Nozzle rates [deg/s] the flown comparison adds to the thesis's 3.5."""
 
 
-def flown_metrics(hold, sas) -> dict:
+def flown_metrics(hold, sas, root=None) -> dict:
     """The flights :func:`pyanalysis.report.handling_page.readme_block` reports: the thesis's transition with each pitch
     control (``hold``, ``sas``, flown already), and :data:`OTHER_RATES_DPS` with both.
 
@@ -26,10 +26,12 @@ def flown_metrics(hold, sas) -> dict:
     ----------
     hold, sas : pyanalysis.fdm.transitions.Transition
         The accelerating transition at 3.5 deg/s with the attitude hold and with the SAS.
+    root : path, optional
+        The JSBSim root flown (``--root``); default the package's model.
     """
     from ..comparison import fly_accelerating
     from ..handling.activity import flight_metrics
-    other = {r: {pc: flight_metrics(fly_accelerating(fglin_above_kts=None, pitch_control=pc, rate_dps=r))
+    other = {r: {pc: flight_metrics(fly_accelerating(fglin_above_kts=None, pitch_control=pc, rate_dps=r, root=root))
                  for pc in ("hold", "sas")} for r in OTHER_RATES_DPS}
     return {"hold": flight_metrics(hold), "sas": flight_metrics(sas), "other_rates": other}
 
@@ -50,8 +52,13 @@ def main(argv=None) -> int:
     ap.add_argument("--page", action="store_true",
                     help="also write docs/handling-qualities.md, its figure and the README's block in this checkout")
     figures_option(ap, "OUT/figures/handling_qualities.png")
+    root_option(ap)
     ap.add_argument("--quiet", action="store_true", help="no progress on stderr")
     args = ap.parse_args(argv)
+    if args.page and args.root is not None:
+        ap.error(f"--root {args.root}: --page writes the shipped model's page, docs/handling-qualities.md: "
+                 "give one or the other")
+    args.root = model_root(ap, args.root)
     if args.page and not args.figures:
         ap.error("--page draws the page's figure: it cannot be given with --no-figures")
     if args.page and checkout_root() is None:
@@ -72,16 +79,16 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     progress = Progress(PROG, enabled=not args.quiet)
     progress("flying the accelerating transition with the attitude hold")
-    hold = fly_accelerating(fglin_above_kts=None, pitch_control="hold")
+    hold = fly_accelerating(fglin_above_kts=None, pitch_control="hold", root=args.root)
     progress("flying the accelerating transition with the SAS")
-    sas = fly_accelerating(fglin_above_kts=None, pitch_control="sas", every_kts=SAS_EVERY_KTS)
+    sas = fly_accelerating(fglin_above_kts=None, pitch_control="sas", every_kts=SAS_EVERY_KTS, root=args.root)
     progress("trimming the nonaccelerating transition")
-    steady = fly_steady(fglin_above_kts=1e9)
-    fdm = load_fdm()
+    steady = fly_steady(fglin_above_kts=1e9, root=args.root)
+    fdm = load_fdm(args.root)
     from ..handling.levels import transition_levels
     table = pd.concat([hq_table(transition_levels(sas, fdm)), hq_table(transition_levels(steady, fdm))],
                       ignore_index=True)
-    flights = flown_metrics(hold, sas)
+    flights = flown_metrics(hold, sas, args.root)
     progress.done()
     with stage as work:
         write_csv(table, work / "handling_qualities.csv", HQ_UNITS,
@@ -89,6 +96,8 @@ def main(argv=None) -> int:
         if args.figures:
             hq_figure(table, work / "figures" / "handling_qualities.png")
     from ..report.handling_page import level_text
+    if root_label(args.root) != root_label(None):
+        print(f"model: {root_label(args.root)}")
     summary = level_summary(table)
     for col in ("open loop", "with SAS"):
         summary[col] = summary[col].map(level_text)

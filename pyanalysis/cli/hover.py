@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from . import OneLineParser, figures_option, path_arg, positive, run, writable_folder
+from . import OneLineParser, figures_option, model_root, path_arg, positive, root_label, root_option, run, writable_folder
 
 PROG = "hover.py"
 
@@ -17,6 +17,8 @@ COLUMNS = {
     "theta_deg": ("attitude/theta-deg", "deg"), "u_fps": ("velocities/u-fps", "ft/s, body x forward"),
     "w_fps": ("velocities/w-fps", "ft/s, body z down"), "stick_in": ("fcs/stick-pos-in", "in, positive forward"),
     "rcs_moment_lbft": ("rcs/moment-lbft", "ft lbf, nose up"),
+    "thrust_cold_lbf": ("propulsion/pegasus/thrust-cold-lbf", "lbf, cold (front) nozzles, less the bleed's cost"),
+    "thrust_hot_lbf": ("propulsion/pegasus/thrust-hot-lbf", "lbf, hot (rear) nozzles"),
 }
 """timeseries.csv columns: the JSBSim property behind each and its unit."""
 
@@ -64,7 +66,9 @@ def main(argv=None) -> int:
                     help="the P.1127 data set: the independent estimates (default) or the reconstruction "
                          "from the thesis's reported transition (docs/reconstruction.md)")
     figures_option(ap, "OUT/figures/time_history.png")
+    root_option(ap)
     args = ap.parse_args(argv)
+    args.root = model_root(ap, args.root, args.dataset)
     if args.duration > MAX_DURATION_S:
         ap.error(f"--duration {args.duration:g} s is above {MAX_DURATION_S:g} s")
     out = writable_folder(ap, "--out", args.out)
@@ -80,12 +84,16 @@ def main(argv=None) -> int:
     from ..model import FlightState, apply_state, load_fdm, neutral_stick_in
     from ..report.export import write_csv
 
-    fdm = load_fdm(dataset=args.dataset)
-    hover = trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=hover_nozzle_deg(6.0), rpm_pct=92.0,
-                                  stick_in=neutral_stick_in()))
+    fdm = load_fdm(args.root, dataset=args.dataset)
+    hover = trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=hover_nozzle_deg(6.0, root=args.root),
+                                  rpm_pct=92.0, stick_in=neutral_stick_in(args.root)))
     c = hover.controls
+    if root_label(args.root) != root_label(None):
+        print(f"model: {root_label(args.root)}")
+    thrust = fdm["propulsion/pegasus/thrust-cold-lbf"] + fdm["propulsion/pegasus/thrust-hot-lbf"]  # trim leaves it there
     print(f"hover trim at 500 ft, attitude 6 deg: {c['rpm_pct']:.2f} % RPM, nozzles {c['nozzle_deg']:.2f} deg, "
-          f"stick {c['stick_in']:+.3f} in (residuals {max(abs(hover.residuals)):.1e})")
+          f"stick {c['stick_in']:+.3f} in, thrust {thrust:.0f} lbf for a weight of {fdm['inertia/weight-lbs']:.0f} lbf "
+          f"(residuals {max(abs(hover.residuals)):.1e})")
 
     apply_state(fdm, replace(hover.state, attitude_hold=True, theta_ref_deg=6.0))
     rows, departed = [], None

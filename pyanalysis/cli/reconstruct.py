@@ -13,9 +13,13 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from . import OneLineParser, count, path_arg, run, seed, writable_folder
+from . import OneLineParser, count, model_root, path_arg, root_option, run, seed, writable_folder
 
 PROG = "reconstruct.py"
+
+ROOT_REFUSED = ("it fits the shipped model and writes the package's stored fit, the reconstructed aircraft beside the "
+                "shipped one and docs/reconstruction.md")
+"""Why ``--root`` is refused here (:func:`pyanalysis.cli.root_option`)."""
 
 
 def main(argv=None, default_docs: Path | None = None) -> int:
@@ -40,7 +44,9 @@ def main(argv=None, default_docs: Path | None = None) -> int:
                     help="the closed form the fit evaluates the roots in: derived exactly (default; the data set "
                          "'reconstructed') or as the thesis's Appendix B program computed it ('reconstructed-fortran')")
     ap.add_argument("--page-only", action="store_true", help="rewrite the page from the stored fits")
+    root_option(ap, refused=ROOT_REFUSED)
     args = ap.parse_args(argv)
+    model_root(ap, args.root, refused=ROOT_REFUSED)
     if args.page_only:
         given = [o for o, v, default in (("--seeds", args.seeds, [1, 2, 3]), ("--popsize", args.popsize, 6),
                                           ("--maxiter", args.maxiter, 25), ("--workers", args.workers, 2),

@@ -13,7 +13,7 @@ import math
 import time
 from pathlib import Path
 
-from . import OneLineParser, figures_option, path_arg, positive, run, writable_folder
+from . import OneLineParser, figures_option, model_root, path_arg, positive, root_label, root_option, run, writable_folder
 
 PROG = "steady_transition.py"
 
@@ -44,9 +44,11 @@ def main(argv=None) -> int:
                     help="the P.1127 data set: the independent estimates (default) or the reconstruction "
                          "from the thesis's reported transition (docs/reconstruction.md)")
     figures_option(ap, "the figures into OUT/figures, embedded in report.html")
+    root_option(ap)
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     args = ap.parse_args(argv)
-    lo, hi = (math.degrees(declared(f"aero/alpha-{e}-flaps50-rad")) for e in ("min", "max"))
+    args.root = model_root(ap, args.root, args.dataset)
+    lo, hi = (math.degrees(declared(f"aero/alpha-{e}-flaps50-rad", args.root)) for e in ("min", "max"))
     if not lo <= args.alpha <= hi:
         ap.error(f"--alpha {args.alpha:g} deg is outside the linear lift range with flaps 50 ({lo:.2f} to {hi:.2f} deg)")
     if not dv_lo <= args.dv <= dv_hi:
@@ -68,7 +70,7 @@ def main(argv=None) -> int:
 
     t0 = time.perf_counter()
     progress = Progress(PROG, enabled=not args.quiet)
-    tr = fly_steady(dV_fps=args.dv, alpha_deg=args.alpha, progress=progress, dataset=args.dataset)
+    tr = fly_steady(dV_fps=args.dv, alpha_deg=args.alpha, progress=progress, dataset=args.dataset, root=args.root)
     shown = out
     with stage as out:
         derivs = derivative_table(tr.points)
@@ -80,7 +82,7 @@ def main(argv=None) -> int:
         write_csv(control_table(tr.points), out / "control_derivatives.csv", CONTROL_UNITS,
                   f"P.1127 ({args.dataset} data set) nonaccelerating transition: control derivatives")
         from ..handling.levels import transition_levels
-        hq = hq_table(transition_levels(tr, load_fdm(dataset=args.dataset)))
+        hq = hq_table(transition_levels(tr, load_fdm(args.root, dataset=args.dataset)))
         write_csv(hq, out / "handling_qualities.csv", HQ_UNITS,
                   f"P.1127 ({args.dataset} data set) nonaccelerating transition: MIL-F-8785C levels, open loop and "
                   "with the SAS")
@@ -89,7 +91,7 @@ def main(argv=None) -> int:
         from ..report.export import MODE_SHAPE_UNITS, NONDIMENSIONAL_UNITS, mode_shape_table, nondimensional_table
         write_csv(mode_shape_table(tr.points), out / "mode_shapes.csv", MODE_SHAPE_UNITS,
                   f"P.1127 ({args.dataset} data set) nonaccelerating transition: longitudinal mode shapes (theta = 1 rad)")
-        write_csv(nondimensional_table(tr.points, aircraft_data(load_fdm(dataset=args.dataset))),
+        write_csv(nondimensional_table(tr.points, aircraft_data(load_fdm(args.root, dataset=args.dataset))),
                   out / "derivatives_nondimensional.csv", NONDIMENSIONAL_UNITS,
                   f"P.1127 ({args.dataset} data set) nonaccelerating transition: the derivatives as coefficient derivatives")
         write_csv(root_table(tr.points, lateral=True), out / "roots.csv", ROOT_UNITS, f"P.1127 ({args.dataset} data set) nonaccelerating transition: roots about the CG")
@@ -130,11 +132,13 @@ def main(argv=None) -> int:
         transition_report(out, f"P.1127 ({args.dataset} data set): the nonaccelerating transition trimmed in JSBSim",
                           {"tool": PROG, "data set": args.dataset, "speed step (ft/s)": args.dv,
                            "angle of attack (deg)": args.alpha, "closed form's form": "derived",
-                           "figures": args.figures},
+                           "figures": args.figures, "model root": root_label(args.root)},
                           [], "\n".join(lines), pd.concat([derivs, hs], ignore_index=True), roots, hq, table1_note,
                           figures=() if not args.figures else
                           tuple(f for f in FIGURE_CAPTIONS if f != "time_history.png"))  # no time: steady points
         progress.done()
+        if root_label(args.root) != root_label(None):
+            print(f"model: {root_label(args.root)}")
         print(f"data set: {args.dataset}")
         print("\n".join(lines))
     print(f"wrote {shown}/ (with report.html, report.md) in {time.perf_counter() - t0:.1f} s")

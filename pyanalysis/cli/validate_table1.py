@@ -5,9 +5,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from . import OneLineParser, path_arg, run, writable_folder
+from . import OneLineParser, model_root, path_arg, root_option, run, writable_folder
 
 PROG = "validate_table1.py"
+
+ROOT_REFUSED = ("docs/validation.md is the record of the shipped model, beside its two reconstructions fitted to it; "
+                "an edited copy's comparison with Table I is accel_transition.py --root DIR's table1_comparison.md")
+"""Why ``--root`` is refused here (:func:`pyanalysis.cli.root_option`)."""
 
 
 def main(argv=None, default_out: Path | None = None) -> int:
@@ -24,7 +28,9 @@ def main(argv=None, default_out: Path | None = None) -> int:
     ap = OneLineParser(prog=PROG, description="Write docs/validation.md (closed form against Table I).")
     ap.add_argument("--out", type=path_arg("--out"), default=default_out,
                     help=f"page to write (default: {default_out or 'none outside a checkout: give it'})")
+    root_option(ap, refused=ROOT_REFUSED)
     args = ap.parse_args(argv)
+    model_root(ap, args.root, refused=ROOT_REFUSED)
     if args.out is None:
         ap.error("--out FILE is needed: this is not a checkout of the repository, so there is no "
                  "docs/validation.md to rewrite")
