@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import os
 import sys
+import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -158,20 +159,35 @@ def jsbsim_load(load, *args, what: str) -> None:
 
 class _jsbsim_output:
     """Catch what C++ writes on file descriptors 1 and 2 (JSBSim's messages) while the
-    block runs; ``said[0]`` holds it afterwards."""
+    block runs; ``said[0]`` holds it afterwards. The descriptors are the process's: one
+    block at a time (a Dask worker's threads may load models at once)."""
+
+    _lock = threading.Lock()
 
     def __enter__(self) -> list:
         import tempfile
-        self.said = [""]
-        sys.stdout.flush()
-        sys.stderr.flush()
-        self.file = tempfile.TemporaryFile(mode="w+b")
-        self.saved = [os.dup(1), os.dup(2)]
+        self.said, self.saved, self.file = [""], [], None
+        self._lock.acquire()
+        try:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            self.file = tempfile.TemporaryFile(mode="w+b")
+            self.saved = [os.dup(1), os.dup(2)]
+        except (OSError, ValueError):  # no descriptors 1 and 2 to catch (a daemon's): JSBSim's say goes as it will
+            for saved in self.saved:
+                os.close(saved)
+            if self.file is not None:
+                self.file.close()
+            self.saved = []
+            return self.said
         os.dup2(self.file.fileno(), 1)
         os.dup2(self.file.fileno(), 2)
         return self.said
 
     def __exit__(self, *exc) -> bool:
+        if not self.saved:
+            self._lock.release()
+            return False
         import ctypes
         try:
             ctypes.CDLL(None).fflush(None)  # C stdio's buffer (std::cout's, synced) into the file
@@ -179,6 +195,7 @@ class _jsbsim_output:
             for fd, saved in zip((1, 2), self.saved):
                 os.dup2(saved, fd)
                 os.close(saved)
+            self._lock.release()
         self.file.seek(0)
         self.said[0] = self.file.read().decode(errors="replace")
         self.file.close()

@@ -1,0 +1,143 @@
+"""pyanalysis.report.frequency: the Bode table of systems whose frequency response is known in
+closed form, the figures drawing what the tables hold, the doublets' table and peaks, and
+the CSV files with every column's unit."""
+
+import control
+import numpy as np
+import pandas as pd
+import pytest
+
+from pyanalysis.report import frequency as fr
+
+OMEGA = np.logspace(-2, 2, 201)
+
+
+def _table(system, input_name="stick_in", output="q_rad_sec", point=0, V_kts=100.0):
+    return fr.frequency_table([dict(point=point, V_kts=V_kts, input=input_name, output=output, system=system)], OMEGA)
+
+
+# Closed forms (s = j omega): magnitude in dB and phase in deg.
+def _first_order(K, tau):
+    return 20 * np.log10(abs(K) / np.sqrt(1 + (OMEGA * tau) ** 2)), \
+        np.degrees((np.pi if K < 0 else 0.0) - np.arctan(OMEGA * tau))
+
+
+def _second_order(wn, zeta):
+    r = OMEGA / wn
+    return -10 * np.log10((1 - r**2) ** 2 + (2 * zeta * r) ** 2), -np.degrees(np.arctan2(2 * zeta * r, 1 - r**2))
+
+
+CASES = {
+    # K / (tau s + 1): -3.01 dB and -45 deg at 1/tau
+    "first order": (control.tf([2.0], [0.5, 1.0]), _first_order(2.0, 0.5)),
+    # a negative gain (q per in of stick is: forward stick, nose down) starts at +180 deg
+    "negative first order": (control.tf([-3.0], [2.0, 1.0]), _first_order(-3.0, 2.0)),
+    # wn^2 / (s^2 + 2 zeta wn s + wn^2): a short period of 3 rad/s, damping 0.35; -90 deg at wn
+    "second order": (control.tf([9.0], [1.0, 2 * 0.35 * 3.0, 9.0]), _second_order(3.0, 0.35)),
+    # 1 / (s + 1)^3, as a state space: the lag passes -180 deg and reaches -270, unwrapped
+    "third order": (control.ss(control.tf([1.0], [1.0, 3.0, 3.0, 1.0])),
+                    (-30 * np.log10(1 + OMEGA**2), -3 * np.degrees(np.arctan(OMEGA)))),  # 20 log10 (1 + w^2)^-1.5
+}
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_bode_table_is_the_closed_form(case):
+    system, (mag_db, phase_deg) = CASES[case]
+    t = _table(system)
+    assert np.allclose(t.omega_rad_sec, OMEGA, rtol=0, atol=0)
+    err_mag = np.max(np.abs(t.magnitude_db.to_numpy() - mag_db))
+    err_ph = np.max(np.abs(t.phase_deg.to_numpy() - phase_deg))
+    assert err_mag <= 1e-9 and err_ph <= 1e-9, (case, err_mag, err_ph)
+
+
+def test_bode_table_refuses_what_it_cannot_tabulate():
+    with pytest.raises(ValueError, match="single-input"):
+        _table(control.ss(np.eye(2) * -1.0, np.eye(2), np.eye(2), np.zeros((2, 2))))
+    with pytest.raises(ValueError, match="increasing"):
+        fr.frequency_table([], OMEGA[::-1])
+
+
+def _capture(monkeypatch):
+    """Keep the figure save_figure is given (and write it as usual)."""
+    import pyanalysis.report.plots as plots
+    kept, save = [], plots.save_figure
+
+    def keep(fig, path, **kw):
+        kept.append([(ax.get_title(), [(ln.get_xdata(), ln.get_ydata()) for ln in ax.get_lines()])
+                     for ax in fig.axes])
+        return save(fig, path, **kw)
+    monkeypatch.setattr(plots, "save_figure", keep)
+    return kept
+
+
+def test_bode_figure_draws_the_table(tmp_path, monkeypatch):
+    """A line per speed in each column, magnitude above and phase below, the table's values."""
+    kept = _capture(monkeypatch)
+    t = pd.concat([_table(CASES["second order"][0], V_kts=120.0, point=3),
+                   _table(CASES["first order"][0], V_kts=200.0, point=5),
+                   _table(CASES["third order"][0], "aileron_norm", "p_rad_sec", V_kts=120.0, point=3)],
+                  ignore_index=True)
+    path = fr.bode_figure(t, tmp_path / "figures" / "bode.png", "test")
+    assert path.is_file() and path.stat().st_size > 0
+    (axes,) = kept
+    mag_q, mag_p, ph_q, ph_p = axes  # subplots row by row
+    assert "q / stick (rad/s per in)" in mag_q[0] and "p / aileron (rad/s per unit)" in mag_p[0]
+    q = t[t.output == "q_rad_sec"]
+    for (x, y), point in zip(mag_q[1], (3, 5)):
+        assert np.array_equal(y, q[q.point == point].magnitude_db.to_numpy())
+    for (x, y), point in zip(ph_q[1], (3, 5)):
+        assert np.array_equal(y, q[q.point == point].phase_deg.to_numpy())
+    (x, y), = ph_p[1]
+    assert np.array_equal(y, t[t.output == "p_rad_sec"].phase_deg.to_numpy())
+
+
+def _doublets():
+    t = np.arange(361) / 120.0
+    q = -0.01 * np.sin(np.pi * t)           # peak -0.01 at 0.5 s
+    return [dict(point=3, V_kts=120.04, input="stick_in", output="q_rad_sec", t=t,
+                 u_jsbsim=np.where(t < 0.5, 0.1, -0.1), u_linear=np.where(t < 0.5, 0.1, -0.1),
+                 jsbsim=1.05 * q, linear=q),
+            dict(point=3, V_kts=120.04, input="aileron_norm", output="p_rad_sec", t=t,
+                 u_jsbsim=np.zeros_like(t), u_linear=np.zeros_like(t), jsbsim=0.02 * t * np.exp(-t),
+                 linear=0.025 * t * np.exp(-t))]   # peak 0.02/e, 0.025/e at 1 s
+
+
+def test_doublet_table_and_peaks():
+    """Peaks signed, at their time, and their magnitudes' difference relative to the linear
+    one (JSBSim's 5 % larger: +5 %)."""
+    table = fr.doublet_table(_doublets())
+    assert list(table.columns) == list(fr.DOUBLET_UNITS) and set(table.model) == {"jsbsim", "linear"}
+    peaks = fr.doublet_peaks(table).set_index("output")
+    q, p = peaks.loc["q_rad_sec"], peaks.loc["p_rad_sec"]
+    assert q.peak_linear == pytest.approx(-0.01, rel=1e-12) and q.peak_jsbsim == pytest.approx(-0.0105, rel=1e-12)
+    assert q.t_peak_jsbsim_s == pytest.approx(0.5) and q.difference_pct == pytest.approx(5.0, rel=1e-9)
+    assert p.peak_jsbsim == pytest.approx(0.02 / np.e, rel=1e-12) and p.difference_pct == pytest.approx(-20.0, rel=1e-9)
+
+
+def test_doublet_figure_draws_the_table(tmp_path, monkeypatch):
+    kept = _capture(monkeypatch)
+    table = fr.doublet_table(_doublets())
+    fr.doublet_figure(table, tmp_path / "doublets.png", "test")
+    (axes,) = kept
+    (title_q, lines_q), (title_p, lines_p) = axes
+    assert title_q.startswith("120 kt: stick doublet \u00b10.1 in") and title_p.startswith("120 kt: aileron")
+    q = table[table.output == "q_rad_sec"]
+    assert np.array_equal(lines_q[0][1], q[q.model == "jsbsim"].output_value.to_numpy())
+    assert np.array_equal(lines_q[1][1], q[q.model == "linear"].output_value.to_numpy())
+
+
+def test_written_files_name_every_columns_unit(tmp_path):
+    freq = _table(CASES["second order"][0])
+    table = fr.doublet_table(_doublets())
+    files = fr.write_frequency(freq, table, tmp_path, "test")
+    assert sorted(str(f.relative_to(tmp_path)) for f in files) == [
+        "doublets.csv", "figures/bode.png", "figures/doublets.png", "frequency_response.csv"]
+    for name, units in (("frequency_response.csv", fr.FREQUENCY_UNITS), ("doublets.csv", fr.DOUBLET_UNITS)):
+        text = (tmp_path / name).read_text().splitlines()
+        back = pd.read_csv(tmp_path / name, comment="#")
+        assert list(back.columns) == list(units)
+        for col in back.columns:
+            assert f"# {col}: {units[col]}" in text, (name, col)
+    back = pd.read_csv(tmp_path / "frequency_response.csv", comment="#")
+    assert np.allclose(back.magnitude_db, freq.magnitude_db, rtol=1e-5, atol=1e-5)
+    assert fr.write_frequency(freq, table, tmp_path / "nofig", "test", figures=False)[-1].name == "doublets.csv"
