@@ -26,8 +26,9 @@ def _exit_code(argv, capsys):
 @pytest.mark.parametrize("argv,option", [
     (["--speeds", "-10"], "--speeds"), (["--speeds", "nan"], "--speeds"), (["--speeds", "fast"], "--speeds"),
     (["--amplitude-stick", "0"], "--amplitude-stick"), (["--amplitude-aileron", "1.5"], "--amplitude-aileron"),
-    (["--bogus"], "--bogus"),
-], ids=["negative speed", "nan speed", "word", "zero stick", "aileron past its travel", "unknown option"])
+    (["--bogus"], "--bogus"), (["--root", "/nonexistent-p1127-root"], "--root"),
+], ids=["negative speed", "nan speed", "word", "zero stick", "aileron past its travel", "unknown option",
+        "no such root"])
 def test_bad_arguments_give_one_line_and_exit_2(argv, option, tmp_path, capsys):
     code, lines = _exit_code([*argv, "--out", str(tmp_path / "o"), "--quiet"], capsys)
     assert code == 2 and len(lines) == 1 and option in lines[0], lines

@@ -17,7 +17,8 @@ import math
 import time
 from pathlib import Path
 
-from . import OneLineParser, figures_option, path_arg, positive, run, writable_folder
+from . import (OneLineParser, figures_option, model_root, path_arg, positive, root_label, root_option, run,
+               writable_folder)
 
 PROG = "frequency_response.py"
 
@@ -79,6 +80,7 @@ def parser() -> OneLineParser:
     ap.add_argument("--amplitude-aileron", type=positive("--amplitude-aileron"), default=AILERON_AMPLITUDE,
                     metavar="UNIT", help=f"aileron doublet, of the lateral stick's -1 to 1, right first "
                                          f"(default {AILERON_AMPLITUDE:g}; at most 1)")
+    root_option(ap)
     figures_option(ap, "OUT/figures/bode.png and OUT/figures/doublets.png")
     ap.add_argument("--quiet", action="store_true", help="no progress line")
     return ap
@@ -116,14 +118,14 @@ def summary(peaks) -> str:
     return "\n".join(lines)
 
 
-def _refusal(by_target: dict, speeds, amplitude_stick: float, end_kts: float) -> str | None:
+def _refusal(by_target: dict, speeds, amplitude_stick: float, end_kts: float, root=None) -> str | None:
     """Why the flown transition cannot serve the options, in one line, or None."""
     missing = [v for v in speeds if v not in by_target]
     if missing:
         return (f"--speeds {' '.join(f'{v:g}' for v in missing)} kt: the accelerating transition reaches "
                 f"0 to {math.floor(end_kts * 10) / 10:.1f} kt")
     from ..model import stick_range_in
-    lo, hi = stick_range_in()
+    lo, hi = stick_range_in(root)
     for v in speeds:
         s = by_target[v].state.stick_in
         if not (lo <= s - amplitude_stick and s + amplitude_stick <= hi):
@@ -132,14 +134,14 @@ def _refusal(by_target: dict, speeds, amplitude_stick: float, end_kts: float) ->
     return None
 
 
-def _breakpoint_warnings(by_target: dict, speeds, amplitude_stick: float) -> list:
+def _breakpoint_warnings(by_target: dict, speeds, amplitude_stick: float, root=None) -> list:
     """A line for each speed where the stick doublet crosses a breakpoint of the tailplane's
     (Fig. 10) or the pitch puffers' (Fig. 11) gearing: there JSBSim's input is not the
     linear model's (the slope changes), and the two are not expected to agree."""
     import numpy as np
 
     from ..model import xml_table
-    x = np.unique(np.concatenate([xml_table(n)[1] for n in ("fcs/tail-incidence-rad", "rcs/moment-ref-lbft")]))
+    x = np.unique(np.concatenate([xml_table(n, root)[1] for n in ("fcs/tail-incidence-rad", "rcs/moment-ref-lbft")]))
     lines = []
     for v in speeds:
         s = by_target[v].state.stick_in
@@ -150,7 +152,7 @@ def _breakpoint_warnings(by_target: dict, speeds, amplitude_stick: float) -> lis
     return lines
 
 
-def _flights(speeds, amplitude: dict, progress) -> tuple:
+def _flights(speeds, amplitude: dict, progress, root=None) -> tuple:
     """The JSBSim half of the run, numpy and JSBSim only (:func:`main` runs it in a forked
     process): the transition, and at each speed the nonlinear doublets.
 
@@ -167,12 +169,12 @@ def _flights(speeds, amplitude: dict, progress) -> tuple:
     from ..fdm.transitions import fly_accelerating
     from ..model import load_fdm
 
-    tr = fly_accelerating(fglin_above_kts=None, also_at_kts=tuple(speeds), progress=progress)
+    tr = fly_accelerating(fglin_above_kts=None, also_at_kts=tuple(speeds), progress=progress, root=root)
     end_kts = tr.points[-1].V_kts
     by_target = {float(p.target_kts): p for p in tr.points}
-    if _refusal(by_target, speeds, amplitude["stick_in"], end_kts):
+    if _refusal(by_target, speeds, amplitude["stick_in"], end_kts, root):
         return end_kts, by_target, None
-    fdm = load_fdm()
+    fdm = load_fdm(root)
     flights = {}
     for v in speeds:
         progress(f"doublets at {v:g} kt")
@@ -195,6 +197,7 @@ def main(argv=None) -> int:
     if args.amplitude_aileron > 1.0:
         ap.error(f"--amplitude-aileron {args.amplitude_aileron:g} is above 1, the lateral stick's travel")
     speeds = sorted(set(args.speeds))
+    args.root = model_root(ap, args.root)
     out = writable_folder(ap, "--out", args.out)
     from . import staged
     stage = staged(out, PROG, vars(args))  # refused here, before the flight, if not this tool's
@@ -207,7 +210,7 @@ def main(argv=None) -> int:
     amplitude = {"stick_in": args.amplitude_stick, "aileron_norm": args.amplitude_aileron}
     # JSBSim's flights in a forked process while this one imports python-control (2 s of
     # scipy.signal), pandas and matplotlib: the two are the run's critical path.
-    wait = forked.start(_flights, speeds=speeds, amplitude=amplitude, progress=progress)
+    wait = forked.start(_flights, speeds=speeds, amplitude=amplitude, progress=progress, root=args.root)
     import numpy as np
 
     from ..fdm.responses import DOUBLET_STATES, linear_doublet_response
@@ -217,12 +220,12 @@ def main(argv=None) -> int:
     if args.figures:
         import matplotlib.pyplot  # noqa: F401
     end_kts, by_target, flights = wait()
-    why = _refusal(by_target, speeds, args.amplitude_stick, end_kts)
+    why = _refusal(by_target, speeds, args.amplitude_stick, end_kts, args.root)
     if why:
         progress.done()
         ap.error(why)
     points = [by_target[v] for v in speeds]
-    warnings = _breakpoint_warnings(by_target, speeds, args.amplitude_stick)
+    warnings = _breakpoint_warnings(by_target, speeds, args.amplitude_stick, args.root)
     lm = linear_models(points)
     omega = np.logspace(*OMEGA_DECADES, int(OMEGA_PER_DECADE * (OMEGA_DECADES[1] - OMEGA_DECADES[0])) + 1)
     transfers, doublets = [], []
@@ -238,7 +241,8 @@ def main(argv=None) -> int:
                              "linear": y[:, list(systems[plane].output_labels).index(output)]})
     frequency, table = frequency_table(transfers, omega), doublet_table(doublets)
     peaks = doublet_peaks(table)
-    ds = "P.1127 (independent data set) accelerating transition"
+    ds = "P.1127 (independent data set) accelerating transition" + (
+        "" if root_label(args.root) == root_label(None) else f", model {args.root}")
     with stage as work:
         if args.figures:
             progress("drawing figures")
@@ -247,6 +251,8 @@ def main(argv=None) -> int:
     import sys
     for warning in warnings:
         print(f"{PROG}: warning: {warning}", file=sys.stderr)
+    if root_label(args.root) != root_label(None):
+        print(f"model: {root_label(args.root)}")
     print(f"accelerating transition flown to {end_kts:.1f} kt; doublets of {args.amplitude_stick:g} in of stick and "
           f"{args.amplitude_aileron:g} of aileron, {HALF_PERIOD_S:g} s each way, over {DURATION_S:g} s")
     print(summary(peaks))
