@@ -248,9 +248,9 @@ def checkout_root() -> Path | None:
     return root
 
 
-def writable_folder(ap: argparse.ArgumentParser, option: str, path: Path) -> Path:
+def writable_folder(ap: argparse.ArgumentParser, option: str, path: Path, file: Path | None = None) -> Path:
     """Check, before any work, that ``path`` is or can be made a writable folder; else
-    exit 2 with one line naming ``option``.
+    exit 2 with one line naming ``option`` and what was given.
 
     Parameters
     ----------
@@ -259,12 +259,17 @@ def writable_folder(ap: argparse.ArgumentParser, option: str, path: Path) -> Pat
     option : str
         The option's name, for the message.
     path : Path
+        The folder.
+    file : Path, optional
+        The file the option gave, when ``path`` is its folder: the message names the file
+        first (issue 27, item 9: ``--out /proc/x.csv`` was refused as ``--out /proc``).
     """
     from ..report.csvfile import check_writable
     try:
         return check_writable(path)
     except OSError as e:
-        ap.error(f"{option} {path}: {e.strerror or e}")
+        what = f"{option} {file}: its folder {path}" if file is not None else f"{option} {path}"
+        ap.error(f"{what} cannot be written ({e.strerror or e})")
 
 
 MANIFEST = "manifest.json"

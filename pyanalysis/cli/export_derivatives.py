@@ -69,7 +69,7 @@ def main(argv=None) -> int:
         if path is not None:
             if path.is_dir():
                 ap.error(f"{option} {path}: is a folder, not a file")
-            writable_folder(ap, option, path.parent if str(path.parent) else Path("."))
+            writable_folder(ap, option, path.parent if str(path.parent) else Path("."), file=path)
 
     from ..model import aircraft_data, load_fdm
     from ..report.export import ROOT_UNITS, UNITS, derivative_table, root_table, with_form, write_csv

@@ -36,7 +36,7 @@ def main(argv=None, default_out: Path | None = None) -> int:
                  "docs/validation.md to rewrite")
     if args.out.is_dir():
         ap.error(f"--out {args.out}: is a folder, not a file")
-    writable_folder(ap, "--out", args.out.parent if str(args.out.parent) else Path("."))
+    writable_folder(ap, "--out", args.out.parent if str(args.out.parent) else Path("."), file=args.out)
 
     from ..comparison.validation import validation_results
     from ..model import aircraft_data, load_fdm
