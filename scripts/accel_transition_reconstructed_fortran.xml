@@ -27,6 +27,18 @@
   <property value="6.0">transition/theta-ref-deg</property>
   <property value="-1.0">transition/nozzle-start-deg</property>
   <property value="0">transition/pitch-control</property>
+  <property value="-1.4">transition/stick-start-in</property>
+  <!-- The start event's controls for the default parameters, set before the initial condition
+       is evaluated: the event fires in the first frame, after the accelerations of that frame
+       are computed, so without these the first 1/120 s flies (and the t = 0 output row shows)
+       stick 0, the RCS at -7000 ft lbf and, at 50 % RPM, no thrust. scripts/accel_transition.py
+       sets them for its own parameters. -->
+  <property value="1.0">fcs/flap-cmd-norm</property>
+  <property value="0.9">fcs/throttle-cmd-norm</property>
+  <property value="6.0">ap/theta-ref-deg</property>
+  <property value="-1.4">fcs/stick-cmd-in</property>
+  <property value="1">ap/attitude-hold-engage</property>
+  <property value="1">ap/lateral-hold-engage</property>
   <event name="Start of the transition">
    <description>Flaps 50, the transition RPM, attitude hold (or SAS) on; nozzles at the start
     angle (the hover angle unless transition/nozzle-start-deg is set to 0 or more).</description>
@@ -34,7 +46,7 @@
    <set name="fcs/flap-cmd-norm" value="1.0"/>
    <set name="aero/downwash-schedule" value="0"/>
    <set name="fcs/stick-cmd-in">
-    <function><product><value>-1.4</value><difference><value>1.0</value><property>transition/pitch-control</property></difference></product></function>
+    <function><product><property>transition/stick-start-in</property><difference><value>1.0</value><property>transition/pitch-control</property></difference></product></function>
    </set>
    <set name="fcs/throttle-cmd-norm"><function><quotient><difference><property>transition/rpm-pct</property><value>50.0</value></difference><value>50.0</value></quotient></function></set>
    <set name="ap/theta-ref-deg"><function><property>transition/theta-ref-deg</property></function></set>

@@ -80,14 +80,16 @@ def test_fly_accelerating_leaves_out_the_cross_check_by_default():
 
 
 def test_the_t0_row_holds_the_controls_that_fly(accelerating):
-    """Issue 27, item 8: the t = 0 row of the time series took the controls before the script's
-    start event (stick 0 against the hold's -1.4 in, the RCS at -7000 ft lbf), which looked like
-    a control input. Now its stick, tail incidence and RCS moment continue into the next rows
-    as the attitude hold's start-up transient: a transient decaying with time constant tau,
+    """Issue 27, item 8: the t = 0 row of the time series (and the first frame) took the controls
+    before the script's start event (stick 0 against the hold's -1.4 in, the RCS at -7000 ft lbf),
+    which looked like a control input. Now the stick at t = 0 is the start event's -1.4 in, and
+    the stick, tail incidence and RCS moment continue into the next rows as the attitude hold's
+    start-up transient: a transient decaying with time constant tau,
     sampled every 0.1 s, has consecutive steps in the ratio exp(0.1/tau), under 3 for any mode
     slower than 0.09 s (the hold's are about 0.3 s: 1.5 flown); the stale row stepped 1.4 in, 48
     times the next step."""
     ts = accelerating.timeseries
+    assert ts.stick_in.iloc[0] == pytest.approx(-1.4)  # scripts/accel_transition.xml's start stick
     for col in ("stick_in", "tail_incidence_deg", "rcs_moment_lbft"):
         steps = np.abs(np.diff(ts[col].to_numpy()[:3]))
         assert steps[0] <= 3.0 * steps[1], (col, steps)

@@ -140,6 +140,12 @@ def test_accel_transition_script_runs_in_the_cli(tmp_path):
     assert "End of the transition" in out.stdout and "executed at time: 24.0" in out.stdout
     log = pd.read_csv(tmp_path / "acc.csv")
     assert log["nozzle_deg"].iloc[-1] == 0.0 and log["V_kts"].iloc[-1] > 150.0
+    # Issue 27, item 8: the t = 0 row holds the transition's controls (95 % RPM, the -1.4 in of
+    # the script's start stick, both nozzles' thrust), not those before the start event (50 %
+    # RPM, no thrust, stick 0), which flew the first frame.
+    first = log.iloc[0]
+    assert first["Time"] == 0.0 and first["rpm_pct"] == pytest.approx(95.0)
+    assert first["stick_in"] == pytest.approx(-1.4) and first["thrust_cold_lbf"] > 0 and first["thrust_hot_lbf"] > 0
 
 
 @pytest.fixture(scope="module")

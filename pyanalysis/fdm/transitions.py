@@ -180,15 +180,6 @@ class Transition:
         return pd.DataFrame(self.samples)
 
 
-FRAME_OUTPUTS = ("rpm_pct", "stick_in", "tail_incidence_deg", "rcs_moment_lbft", "thrust_cold_lbf",
-                 "thrust_hot_lbf", "airfoils_flying")
-"""The timeseries columns that the FCS, the engine and the aerodynamics compute in a frame (the
-others are states). JSBSim fires a script's start event in the first frame: before it these
-hold what run_ic left (stick 0, the RCS demanding 7000 ft lbf), not what flies. The first
-frame evaluates them at t = 0, before it integrates to the next step, so the t = 0 row takes
-them from it (issue 27, item 8: the t = 0 sample looked like a control input)."""
-
-
 def _snapshot(fdm) -> dict:
     row = {k: fdm[p] for k, p in TIMESERIES.items()}
     row["q_deg_sec"] = np.degrees(row["q_deg_sec"])
@@ -352,7 +343,16 @@ def fly_script(rate_dps: float = 3.5, rpm_pct: float = 95.0, theta_deg: float = 
         # The script's start event commands the start angle only once it runs; put the
         # nozzles there at the initial condition, where the actuator has no rate limit.
         fdm["fcs/nozzle-cmd-deg"] = start
-        fdm["fcs/throttle-cmd-norm"] = throttle_norm(rpm_pct)  # the script's event sets it too, after the IC
+        # The start event fires in the first frame, after run_ic has computed the accelerations
+        # that frame integrates: its controls are set here as well (the script's <run> sets them
+        # for its default parameters), so that the flight and its t = 0 row start with them, not
+        # with stick 0 and the RCS at -7000 ft lbf (issue 27, item 8).
+        fdm["fcs/throttle-cmd-norm"] = throttle_norm(rpm_pct)
+        fdm["ap/theta-ref-deg"] = theta_deg
+        hold = pitch_control == "hold"
+        fdm["fcs/stick-cmd-in"] = fdm["transition/stick-start-in"] if hold else 0.0
+        fdm["ap/attitude-hold-engage"] = float(hold)
+        fdm["sas/engage"] = float(not hold)
         fdm.run_ic()
         rows, states = fly_states(fdm, every_kts, progress, theta_deg,
                                   "the attitude hold" if pitch_control == "hold" else "the SAS", also_at_kts)
@@ -545,8 +545,6 @@ def fly_states(fdm, every_kts: float, progress, theta_ref_deg: float = 6.0,
             return rows, states
         if not fdm.run():
             raise ModelError("the accelerating-transition script ended before the nozzles reached 0 deg")
-        if n == 0:
-            rows[0].update({k: fdm[TIMESERIES[k]] for k in FRAME_OUTPUTS})
         n += 1
         if progress and n % 120 == 0:
             progress(f"flying, t = {fdm['simulation/sim-time-sec']:.0f} s, V = {V:.0f} kt")
