@@ -76,6 +76,25 @@ def test_the_checkout_is_found_and_every_tool_has_a_console_script():
     assert tools == {s.split(":")[0].rsplit(".", 1)[1] for s in scripts}
 
 
+def test_every_tool_runs_as_a_module_and_as_its_command():
+    """Issue 27, item 7: ``python -m pyanalysis.cli.accel_transition --help`` printed nothing.
+    Every tool in pyanalysis/cli answers --help as a module, with its usage line, exit 0; the
+    installed console scripts (pyproject.toml's p1127-*) do too where they are on PATH."""
+    import shutil
+    import subprocess
+    import sys
+    import tomllib
+    scripts = tomllib.loads((REPO_ROOT / "pyproject.toml").read_text())["project"]["scripts"]
+    for command, target in scripts.items():
+        module = target.split(":")[0]
+        out = subprocess.run([sys.executable, "-m", module, "--help"], capture_output=True, text=True, timeout=60)
+        assert out.returncode == 0 and out.stdout.startswith("usage: "), (module, out.stderr[-500:])
+        exe = shutil.which(command)
+        if exe:
+            out = subprocess.run([exe, "--help"], capture_output=True, text=True, timeout=60)
+            assert out.returncode == 0 and out.stdout.startswith("usage: "), (command, out.stderr[-500:])
+
+
 @pytest.mark.parametrize("tool, default", [(accel_transition, "out/accel_transition"),
                                            (steady_transition, "out/steady_transition"), (hover, "out/hover")])
 def test_out_help_states_its_default(tool, default, capsys):

@@ -309,3 +309,7 @@ def _write_rest(args, out, tr, progress, t0, fdm, shown, ds, flight_tables) -> i
 def cli() -> int:
     """Console entry point."""
     return run(main, PROG)
+
+
+if __name__ == "__main__":  # python -m pyanalysis.cli.NAME
+    raise SystemExit(cli())

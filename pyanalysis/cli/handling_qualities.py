@@ -148,3 +148,7 @@ def _write_page(table, flights, fdm, held, hold, steady) -> None:
 def cli() -> int:
     """Console entry point."""
     return run(main, PROG)
+
+
+if __name__ == "__main__":  # python -m pyanalysis.cli.NAME
+    raise SystemExit(cli())

@@ -148,3 +148,7 @@ def main(argv=None) -> int:
 def cli() -> int:
     """Console entry point."""
     return run(main, PROG)
+
+
+if __name__ == "__main__":  # python -m pyanalysis.cli.NAME
+    raise SystemExit(cli())

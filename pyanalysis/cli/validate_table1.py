@@ -116,3 +116,7 @@ def cli() -> int:
     from . import checkout_root
     root = checkout_root()
     return run(lambda: main(default_out=root / "docs" / "validation.md" if root else None), PROG)
+
+
+if __name__ == "__main__":  # python -m pyanalysis.cli.NAME
+    raise SystemExit(cli())
