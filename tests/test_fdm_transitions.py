@@ -50,8 +50,11 @@ def test_a_slow_transition_that_departs_stops_with_one_line(capsys):
     is now a start with the nozzles at 30 deg, retracted slowly: too little lift, it comes
     down."""
     from pyanalysis.errors import ModelError
-    with pytest.raises(ModelError, match="departed at t = .* came down"):
+    with pytest.raises(ModelError, match="departed at t = .* came down") as e:
         fly_accelerating(rate_dps=0.3, nozzle0_deg=30.0, fglin_above_kts=None, every_kts=1000.0)
+    # Issue 27, item 9: the hint points the way that flies (it said "a lower start angle")
+    assert "from a start angle of 30 deg at 0.3 deg/s" in str(e.value)
+    assert "start nearer the hover angle" in str(e.value) and "lower" not in str(e.value)
 
 
 def test_fly_accelerating_leaves_no_resource_warning():

@@ -488,6 +488,19 @@ def _departed(fdm, theta_ref_deg: float, controller: str = "the attitude hold") 
     return None
 
 
+def _flown(fdm, theta_ref_deg: float) -> str:
+    """What was flown and what flies, for a departure's message (issue 27, item 9: it read "a
+    slower nozzle rate or a lower start angle than this model can fly", the wrong way for a start
+    at 30 deg, which departs for starting too low)."""
+    hover = hover_nozzle_deg(theta_ref_deg, root=root_of(fdm))
+    start = fdm["transition/nozzle-start-deg"]
+    start = hover if start < 0.0 else start
+    # From the hover angle the transition completes at every rate from 0.3 deg/s (the lateral
+    # hold holds the drift); the departures are from starts below it: too little lift.
+    return (f"flown from a start angle of {start:.3g} deg at {fdm['transition/nozzle-rate-dps']:.3g} deg/s; from "
+            f"the hover angle, {hover:.3g} deg, it flies: start nearer the hover angle")
+
+
 def fly_states(fdm, every_kts: float, progress, theta_ref_deg: float = 6.0,
                controller: str = "the attitude hold", also_at_kts=()) -> tuple[list, list]:
     """Run the loaded accelerating-transition script to its end.
@@ -529,8 +542,7 @@ def fly_states(fdm, every_kts: float, progress, theta_ref_deg: float = 6.0,
         why = _departed(fdm, theta_ref_deg, controller)
         if why:
             raise ModelError(f"the accelerating transition departed at t = {fdm['simulation/sim-time-sec']:.1f} s, "
-                             f"V = {fdm['velocities/vtrue-kts']:.0f} kt: {why} (a slower nozzle rate or a lower "
-                             f"start angle than this model can fly)")
+                             f"V = {fdm['velocities/vtrue-kts']:.0f} kt: {why} ({_flown(fdm, theta_ref_deg)})")
         if n % steps_per_sample == 0:
             rows.append(_snapshot(fdm))
         V = fdm["velocities/vtrue-kts"]
