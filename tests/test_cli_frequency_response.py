@@ -37,12 +37,13 @@ def test_bad_arguments_give_one_line_and_exit_2(argv, option, tmp_path, capsys):
 
 def test_a_speed_the_transition_does_not_reach_gives_one_line_naming_the_range(tmp_path, capsys):
     """The transition ends at about 236 kt (nozzles aft): 300 kt is refused after the flight,
-    in one line naming the speed and the range flown, exit 2, nothing written."""
+    in one line naming the speed and the range flown, exit 2, nothing written: not even the
+    folder (issue 27, item 9: a failed run left an empty one)."""
     out = tmp_path / "o"
     code, lines = _exit_code(["--speeds", "120", "300", "--out", str(out), "--quiet"], capsys)
     assert code == 2 and len(lines) == 1, lines
     assert "--speeds 300 kt" in lines[0] and "reaches 0 to 236." in lines[0], lines
-    assert not any(out.iterdir())
+    assert not out.exists() and list(tmp_path.iterdir()) == []
 
 
 def test_a_stick_doublet_past_the_sticks_travel_is_refused(tmp_path, capsys):

@@ -349,3 +349,49 @@ def test_handling_qualities_flies_the_root(tmp_path):
     assert r.stdout.splitlines()[0] == f"model: {copy.resolve()} (not the shipped model)"
     assert _options(out["copy"])["root"] == str(copy.resolve())
     assert (out["copy"] / "handling_qualities.csv").read_bytes() == (out["shipped"] / "handling_qualities.csv").read_bytes()
+
+
+def test_a_model_with_no_body_is_refused_naming_it_and_leaves_no_folder(tmp_path):
+    """Issue 27, item 9: a negative empty weight loaded, and the flight's crash was blamed on
+    the nozzle rate. Now the tools refuse it in one line naming the weight and the XML element
+    (exit 1), and leave no output folder behind (they left an empty one)."""
+    import shutil
+    import subprocess
+    import sys
+
+    from pyanalysis.model import jsbsim_root
+    copy = tmp_path / "model"
+    for part in ("aircraft", "engine", "systems"):
+        shutil.copytree(jsbsim_root() / part, copy / part)
+    xml = copy / "aircraft" / "P1127" / "P1127.xml"
+    text = xml.read_text()
+    assert text.count('<emptywt unit="LBS"> 13000 </emptywt>') == 1
+    xml.write_text(text.replace('<emptywt unit="LBS"> 13000 </emptywt>', '<emptywt unit="LBS"> -13000 </emptywt>'))
+    for tool in ("accel_transition.py", "hover.py"):
+        out = tmp_path / tool / "deeper"
+        r = subprocess.run([sys.executable, str(REPO_ROOT / "scripts" / tool), "--root", str(copy), "--out", str(out),
+                            "--no-figures"], capture_output=True, text=True, timeout=120)
+        lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+        assert r.returncode == 1 and len(lines) == 1, r.stderr
+        assert "the weight is -13000 lbf, not positive" in lines[0] and "<emptywt>" in lines[0]
+        assert not (tmp_path / tool).exists()
+
+
+def test_a_non_number_in_the_xml_is_named_with_its_file_and_line(tmp_path):
+    """Issue 27, item 9: JSBSim's "Expecting a numeric attribute value, but got: abc" named no
+    file or line; the one line now ends with where the value stands (the empty weight's line
+    of the aircraft file, found here independently by reading the file)."""
+    import shutil
+
+    from pyanalysis.errors import ModelFileError
+    from pyanalysis.model import jsbsim_root, load_fdm
+    copy = tmp_path / "model"
+    for part in ("aircraft", "engine", "systems"):
+        shutil.copytree(jsbsim_root() / part, copy / part)
+    xml = copy / "aircraft" / "P1127" / "P1127.xml"
+    lines = xml.read_text().splitlines(keepends=True)
+    (n,) = [i for i, ln in enumerate(lines, 1) if "<emptywt" in ln]
+    lines[n - 1] = lines[n - 1].replace("13000", "abc")
+    xml.write_text("".join(lines))
+    with pytest.raises(ModelFileError, match=rf"but got: abc \(at aircraft/P1127/P1127.xml:{n}\)"):
+        load_fdm(copy)

@@ -248,7 +248,8 @@ def checkout_root() -> Path | None:
     return root
 
 
-def writable_folder(ap: argparse.ArgumentParser, option: str, path: Path, file: Path | None = None) -> Path:
+def writable_folder(ap: argparse.ArgumentParser, option: str, path: Path, file: Path | None = None,
+                    keep: bool = True) -> Path:
     """Check, before any work, that ``path`` is or can be made a writable folder; else
     exit 2 with one line naming ``option`` and what was given.
 
@@ -263,13 +264,22 @@ def writable_folder(ap: argparse.ArgumentParser, option: str, path: Path, file: 
     file : Path, optional
         The file the option gave, when ``path`` is its folder: the message names the file
         first (issue 27, item 9: ``--out /proc/x.csv`` was refused as ``--out /proc``).
+    keep : bool
+        Keep the folders the check made. False for a tool that writes through
+        :class:`staged`, which makes them when its run is complete: a run that fails leaves
+        no empty folder behind (issue 27, item 9).
     """
     from ..report.csvfile import check_writable
+    missing = [q for q in (Path(path), *Path(path).parents) if not q.exists()]
     try:
-        return check_writable(path)
+        checked = check_writable(path)
     except OSError as e:
         what = f"{option} {file}: its folder {path}" if file is not None else f"{option} {path}"
         ap.error(f"{what} cannot be written ({e.strerror or e})")
+    if not keep:
+        for q in missing:  # deepest first
+            q.rmdir()
+    return checked
 
 
 MANIFEST = "manifest.json"
@@ -315,6 +325,7 @@ class staged:
 
     def __enter__(self) -> Path:
         import os
+        self.made = [q for q in self.out.parents if not q.exists()]  # removed again if the run fails
         self.work = self.out.parent / f".{self.out.name}.partial-{os.getpid()}"
         if self.work.exists():
             import shutil
@@ -328,6 +339,11 @@ class staged:
             from . import forked
             forked.stop_all()  # no child of this run's writes here after the folder is removed
             shutil.rmtree(self.work, ignore_errors=True)
+            for q in self.made:  # deepest first
+                try:
+                    q.rmdir()
+                except OSError:  # not empty: something else wrote there meanwhile
+                    break
             if exc_type is None:
                 raise KeyboardInterrupt
             return False

@@ -155,7 +155,7 @@ def main(argv=None) -> int:
     if args.rate < slowest:
         ap.error(f"--rate {args.rate:g} deg/s is too slow: the script runs at most its end time, "
                  f"which needs at least {slowest:.3g} deg/s from this start angle")
-    out = writable_folder(ap, "--out", args.out)
+    out = writable_folder(ap, "--out", args.out, keep=False)
     from . import staged
     stage = staged(out, PROG, vars(args))  # refused here, before the flight, if not this tool's
 

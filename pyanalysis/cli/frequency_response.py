@@ -198,7 +198,7 @@ def main(argv=None) -> int:
         ap.error(f"--amplitude-aileron {args.amplitude_aileron:g} is above 1, the lateral stick's travel")
     speeds = sorted(set(args.speeds))
     args.root = model_root(ap, args.root)
-    out = writable_folder(ap, "--out", args.out)
+    out = writable_folder(ap, "--out", args.out, keep=False)
     from . import staged
     stage = staged(out, PROG, vars(args))  # refused here, before the flight, if not this tool's
 

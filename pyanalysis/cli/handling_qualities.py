@@ -64,7 +64,7 @@ def main(argv=None) -> int:
     if args.page and checkout_root() is None:
         # issue 27, item 3: an installed copy wrote site-packages/docs/ and then failed
         ap.error("--page writes a checkout's docs/ and README.md: run it from a checkout, not an installed copy")
-    out = writable_folder(ap, "--out", args.out)
+    out = writable_folder(ap, "--out", args.out, keep=False)
     from . import staged
     stage = staged(out, PROG, vars(args))  # refused here, before the flights, if not this tool's
 

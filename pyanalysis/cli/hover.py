@@ -71,7 +71,7 @@ def main(argv=None) -> int:
     args.root = model_root(ap, args.root, args.dataset)
     if args.duration > MAX_DURATION_S:
         ap.error(f"--duration {args.duration:g} s is above {MAX_DURATION_S:g} s")
-    out = writable_folder(ap, "--out", args.out)
+    out = writable_folder(ap, "--out", args.out, keep=False)
     from . import staged
     stage = staged(out, PROG, vars(args))  # refused here, before the flight, if not this tool's
 

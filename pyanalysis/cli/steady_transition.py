@@ -54,7 +54,7 @@ def main(argv=None) -> int:
     if not dv_lo <= args.dv <= dv_hi:
         ap.error(f"--dv {args.dv:g} ft/s is outside {dv_lo:g} to {dv_hi:g} ft/s "
                  f"(the thesis steps 10 ft/s; a smaller step means more trims than the transition needs)")
-    out = writable_folder(ap, "--out", args.out)
+    out = writable_folder(ap, "--out", args.out, keep=False)
     from . import staged
     stage = staged(out, PROG, vars(args))  # refused here, before the trims, if not this tool's
 

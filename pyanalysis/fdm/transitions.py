@@ -354,6 +354,8 @@ def fly_script(rate_dps: float = 3.5, rpm_pct: float = 95.0, theta_deg: float = 
         fdm["ap/attitude-hold-engage"] = float(hold)
         fdm["sas/engage"] = float(not hold)
         fdm.run_ic()
+        from ..model.state import check_mass_properties
+        check_mass_properties(fdm, f"the aircraft of {root}")
         rows, states = fly_states(fdm, every_kts, progress, theta_deg,
                                   "the attitude hold" if pitch_control == "hold" else "the SAS", also_at_kts)
         fdm = None  # closes JSBSim's output file before the scratch folder goes
@@ -495,10 +497,12 @@ def _flown(fdm, theta_ref_deg: float) -> str:
     hover = hover_nozzle_deg(theta_ref_deg, root=root_of(fdm))
     start = fdm["transition/nozzle-start-deg"]
     start = hover if start < 0.0 else start
-    # From the hover angle the transition completes at every rate from 0.3 deg/s (the lateral
-    # hold holds the drift); the departures are from starts below it: too little lift.
-    return (f"flown from a start angle of {start:.3g} deg at {fdm['transition/nozzle-rate-dps']:.3g} deg/s; from "
-            f"the hover angle, {hover:.3g} deg, it flies: start nearer the hover angle")
+    flown = f"flown from a start angle of {start:.3g} deg at {fdm['transition/nozzle-rate-dps']:.3g} deg/s"
+    if start < hover - 1.0:
+        # From the hover angle the shipped model completes the transition at every rate from
+        # 0.3 deg/s (the lateral hold holds the drift): its departures start below it, too little lift.
+        return f"{flown}; start nearer the hover angle, {hover:.3g} deg"
+    return f"{flown}, the hover angle: this model does not fly it"
 
 
 def fly_states(fdm, every_kts: float, progress, theta_ref_deg: float = 6.0,

@@ -149,12 +149,30 @@ def jsbsim_load(load, *args, what: str) -> None:
             ok = load(*args)
     except Exception as e:  # JSBSim raises its own LogExceptionError (and others) with file and line
         text = " ".join(str(e).split())
-        raise ModelFileError(f"JSBSim could not load {what}: {text}") from None
+        raise ModelFileError(f"JSBSim could not load {what}: {text}{_where_got(text, load)}") from None
     if not ok:
         lines = list(dict.fromkeys(" ".join(ln.split()) for ln in said[0].splitlines() if ln.strip()))
         raise ModelFileError(f"JSBSim could not load {what}" + (f": {'; '.join(lines)}" if lines else ""))
     if said[0]:
         sys.stdout.write(said[0])
+
+
+def _where_got(text: str, load) -> str:
+    """Where in the model's XML JSBSim's "Expecting a numeric ... but got: X" comes from (issue
+    27, item 9: its non-number errors name neither file nor line): each line of the loaded
+    root's XML where X stands alone as an element's text or an attribute's value, as
+    " (at FILE:LINE, ...)", or "" if X is not found."""
+    import re
+    m = re.search(r"but got: (.+)$", text)
+    root = getattr(getattr(load, "__self__", None), "get_root_dir", None)
+    if not m or root is None:
+        return ""
+    token, base = m.group(1).strip(), Path(str(root()))
+    pattern = re.compile(rf"(>\s*{re.escape(token)}\s*<|=\s*[\"']{re.escape(token)}[\"'])")
+    found = [f"{path.relative_to(base)}:{n}" for folder in ("aircraft", "systems", "engine")
+             for path in sorted((base / folder).rglob("*.xml"))
+             for n, line in enumerate(path.read_text(errors="replace").splitlines(), 1) if pattern.search(line)]
+    return f" (at {', '.join(found[:3])})" if found else ""
 
 
 class _jsbsim_output:
@@ -237,7 +255,42 @@ def load_fdm(root: Path | str | None = None, dt: float = 1.0 / 120.0, dataset: s
     fdm.set_dt(dt)
     # Mass properties (CG, inertia) exist only once the model has run.
     apply_state(fdm, FlightState())
+    check_mass_properties(fdm, f"the aircraft {aircraft} from {root}")
     return fdm
+
+
+def check_mass_properties(fdm, what: str) -> None:
+    """Refuse mass properties no body has (issue 27, item 9: a negative empty weight loaded, and
+    the flight's crash was blamed on the nozzle rate): the weight and the moments of inertia
+    positive, and each moment of inertia at most the sum of the other two (I_zz = integral of
+    x^2 + y^2 dm, at most that of y^2 + z^2 plus that of x^2 + z^2).
+
+    Parameters
+    ----------
+    fdm : jsbsim.FGFDMExec
+        A loaded model, run once (its mass properties are computed).
+    what : str
+        What was loaded, for the message.
+
+    Raises
+    ------
+    ModelFileError
+        Naming the quantity, its value and the XML element that sets it.
+    """
+    weight = fdm["inertia/weight-lbs"]
+    if not weight > 0.0:
+        raise ModelFileError(f"{what}: the weight is {weight:g} lbf, not positive (<mass_balance>: "
+                             "<emptywt> and the point masses)")
+    moments = {axis: fdm[f"inertia/i{axis}{axis}-slugs_ft2"] for axis in ("x", "y", "z")}
+    for axis, value in moments.items():
+        if not value > 0.0:
+            raise ModelFileError(f"{what}: I_{axis}{axis} is {value:g} slug ft^2, not positive "
+                                 f"(<mass_balance> <i{axis}{axis}>)")
+    for axis, value in moments.items():
+        others = sum(v for a, v in moments.items() if a != axis)
+        if value > others * (1.0 + 1e-9):  # equality is a flat body's (the P.1127's data: I_zz = I_xx + I_yy)
+            raise ModelFileError(f"{what}: I_{axis}{axis} = {value:g} slug ft^2 is more than the other two together "
+                                 f"({others:g}): no body has it (<mass_balance>)")
 
 
 def apply_state(fdm, state: FlightState) -> None:
