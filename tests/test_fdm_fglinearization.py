@@ -146,7 +146,13 @@ def test_fglinearization_states_units_point(lins, trims, V):
     # reach the longitudinal rows; the elevator adds to the stick
     # (test_fglinearization_elevator_is_the_stick) and the throttle moves the engine speed
     # (50 % per unit), whose thrust, the nozzles short of vertical, pushes forward.
-    assert np.all(info.B_full[:4][:, [1, 3]] == 0.0)
+    # "Do not reach" to round-off, not to the bit: JSBSim's differences of accelerations of order
+    # 1-10 per unit input leave entries near 1e-15 (a 3 % change of S_T gave -1e-15 and failed an
+    # exact == 0). 1e-9 of the largest longitudinal entry is a million times that round-off and
+    # far below any coupling a model change could make (a tip puffer's force not cancelling its
+    # twin's, 219 lbf per unit aileron, would be about 1e-2 of it).
+    B_long = info.B_full[:4]
+    np.testing.assert_allclose(B_long[:, [1, 3]], 0.0, atol=1e-9 * np.max(np.abs(B_long)))
     assert info.B_full[0, 0] > 0.0
     # Dropped couplings are small: altitude (density gradient), lateral and Earth rotation.
     assert np.max(np.abs(info.alt_column)) < 2e-4

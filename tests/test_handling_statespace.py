@@ -3,6 +3,8 @@ models. Their poles are the roots roots.csv lists and the lateral roots the tran
 lists; their responses to stick and nozzle steps follow the nonlinear FDM flown about trim.
 """
 
+import math
+
 import control
 import numpy as np
 import pandas as pd
@@ -49,6 +51,32 @@ def test_state_space_poles_are_the_roots_in_roots_csv(accelerating, tmp_path):
 STEPS = {"stick_in": 0.05, "nozzle_deg": 0.1}
 RESPONSE_TOL = 0.05
 
+# A step must stay within one segment of the piecewise-linear tables its input drives: across a
+# breakpoint the response follows two slopes and the linear model (the derivative at the trim)
+# only one. At 148 kt the stick trims at 1.52 in, 0.08 in short of the 1.6 in breakpoint of the
+# gearing (Fig. 10) and the puffers' moment (Fig. 11); a 3 % change of S_T moved the trim to 1.56
+# in and the 0.05 in step across 1.6 in, failing this test for a reason that is not the linear
+# model's (issue 28). So a step that would cross a breakpoint goes the other way, and in the
+# hover, where its direction is fixed (forward, above), stops short of it. The breakpoints are
+# the tables' in systems/P1127-fcs.xml, P1127-rcs.xml and P1127-aerodynamics.xml: the stick's
+# travel and Fig. 10's and 11's stations (Fortran App. B); the nozzles' travel, the full-bleed
+# angle (Sec. III) and the downwash schedules' 30, 60 and 90 deg (E4; 60.01, the accelerating
+# schedule's step).
+BREAKPOINTS = {"stick_in": (-8.661, -5.0, -2.0, -1.4, 0.0, 1.0, 1.6, 4.547),
+               "nozzle_deg": (0.0, 20.0, 30.0, 60.0, 60.01, 90.0, 98.5)}
+
+
+def _step_within_one_segment(name, x, amplitude, may_reverse):
+    """The step from ``x``: ``amplitude``, reversed if it would cross a breakpoint of ``name``'s
+    tables (and ``may_reverse``), else shortened to 0.9 of the distance to the breakpoint."""
+    def crossed(a):
+        return [b for b in BREAKPOINTS[name] if min(x, x + a) < b < max(x, x + a)]
+    if not crossed(amplitude):
+        return amplitude
+    if may_reverse and not crossed(-amplitude):
+        return -amplitude
+    return math.copysign(0.9 * min(abs(b - x) for b in crossed(amplitude)), amplitude)
+
 
 def _response_errors(fdm, point, name, amplitude):
     t, x = step_response(fdm, point.state, name, amplitude, duration_s=2.0)
@@ -67,10 +95,12 @@ def test_linear_model_follows_the_nonlinear_fdm_for_2_s(fdm, steady, name):
     bad = {}
     for p in steady.points:
         amplitude = STEPS[name]
-        if p.V_kts < 1.0 and name == "nozzle_deg":
+        hover = p.V_kts < 1.0
+        if hover and name == "nozzle_deg":
             amplitude = -amplitude  # nozzles aft: forward, the linearized branch
         if p.state.nozzle_deg + amplitude < 0.0:
             amplitude = -amplitude
+        amplitude = _step_within_one_segment(name, getattr(p.state, name), amplitude, may_reverse=not hover)
         err = {k: float(v) for k, v in _response_errors(fdm, p, name, amplitude).items()}
         if max(err.values()) > RESPONSE_TOL:
             bad[f"{p.V_kts:.0f} kt"] = err
