@@ -288,7 +288,9 @@ def check_mass_properties(fdm, what: str) -> None:
                                  f"(<mass_balance> <i{axis}{axis}>)")
     for axis, value in moments.items():
         others = sum(v for a, v in moments.items() if a != axis)
-        if value > others * (1.0 + 1e-9):  # equality is a flat body's (the P.1127's data: I_zz = I_xx + I_yy)
+        # Equality is a flat body's (the P.1127's data: I_zz = I_xx + I_yy); the reconstructed data
+        # sets write 6 significant figures, each within 5e-6 of its value: 1e-5 covers the three.
+        if value > others * (1.0 + 1e-5):
             raise ModelFileError(f"{what}: I_{axis}{axis} = {value:g} slug ft^2 is more than the other two together "
                                  f"({others:g}): no body has it (<mass_balance>)")
 
