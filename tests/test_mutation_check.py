@@ -74,3 +74,6 @@ def test_every_key_number_change_of_3_percent_is_caught():
     print(f"mutation check: {time.monotonic() - t0:.0f} s")
     assert r.returncode == 0, f"exit {r.returncode}\n{r.stdout}\n{r.stderr[-3000:]}"
     assert "not caught" not in r.stderr
+    # A change the loader refuses (I_yy alone below I_zz - I_xx, say) fails every test for that:
+    # it says nothing of the physics tests, and the mutation must be made consistent instead.
+    assert "[the model refused to load]" not in r.stdout, r.stdout

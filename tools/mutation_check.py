@@ -118,6 +118,7 @@ def _table_row(function: str, key: str, part: str = "value") -> str:
 class Edit:
     file: str      # relative to the repository root
     pattern: str   # regex with exactly one group, the number to scale; must match exactly once
+    follow: int | None = None  # instead of scaling: add the change made by the mutation's edit of this index
 
 
 @dataclass(frozen=True)
@@ -138,8 +139,12 @@ _DOWNWASH_TABLES = ("aero/downwash-eps0-norm-accel", "aero/downwash-deda-shape-a
 MUTATIONS = (
     Mutation("S_T", "horizontal tail area, <metrics><htailarea>",
              (Edit(AIRCRAFT, rf'<htailarea unit="FT2">\s*{NUM}\s*</htailarea>'),)),
-    Mutation("I_yy", "pitch inertia, <mass_balance><iyy>",
-             (Edit(AIRCRAFT, rf'<iyy unit="SLUG\*FT2">\s*{NUM}\s*</iyy>'),)),
+    # I_zz is I_xx + I_yy (the provenance's flat-body estimate) and moves with I_yy: scaled alone,
+    # I_yy x0.97 leaves I_zz above I_xx + I_yy, which the loader refuses (no body has it), and
+    # every test would fail for that, not for the pitch inertia.
+    Mutation("I_yy", "pitch inertia, <mass_balance><iyy> (and <izz> = I_xx + I_yy with it)",
+             (Edit(AIRCRAFT, rf'<iyy unit="SLUG\*FT2">\s*{NUM}\s*</iyy>'),
+              Edit(AIRCRAFT, rf'<izz unit="SLUG\*FT2">\s*{NUM}\s*</izz>', follow=0))),
     Mutation("dCDmin", "Delta C_Dmin of the 50 deg flaps, aero/dcd-min-flaps50",
              (Edit(AERO, _prop("aero/dcd-min-flaps50")),)),
     Mutation("a_T", "tail lift-curve slope, aero/a-t-per-rad",
@@ -244,8 +249,9 @@ def copy_repo(dst: Path) -> None:
 
 
 def apply_mutation(root: Path, m: Mutation, factor: float = FACTOR) -> list[str]:
-    """Scale the number each edit's pattern captures; returns 'file: old -> new' lines."""
-    done = []
+    """Scale the number each edit's pattern captures (or, for an edit that follows another, add
+    that edit's change); returns 'file: old -> new' lines."""
+    done, changes = [], []
     for e in m.edits:
         path = root / e.file
         if not path.is_file():
@@ -257,7 +263,9 @@ def apply_mutation(root: Path, m: Mutation, factor: float = FACTOR) -> list[str]
                             f"expected exactly once: {e.pattern}")
         a, b = hits[0].span(1)
         old = float(text[a:b])
-        new = f"{old * factor:.10g}"
+        value = old + changes[e.follow] if e.follow is not None else old * factor
+        changes.append(value - old)
+        new = f"{value:.10g}"
         path.write_text(text[:a] + new + text[b:])
         done.append(f"{e.file}: {text[a:b]} -> {new}")
     return done
@@ -390,7 +398,9 @@ def caught_by(r: Result) -> str:
     for f in r.failures:
         fn = f.split("::")[-1].split("[")[0]
         counts[fn] = counts.get(fn, 0) + 1
-    return ", ".join(f"{fn} ({n})" if n > 1 else fn for fn, n in counts.items())
+    named = ", ".join(f"{fn} ({n})" if n > 1 else fn for fn, n in counts.items())
+    # A change the loader refuses fails every test at once, for that and not for the physics.
+    return named + (" [the model refused to load]" if "ModelFileError" in r.output else "")
 
 
 def print_table(results: list[Result], all_catchers: bool = False) -> None:
