@@ -122,3 +122,25 @@ def test_handling_qualities_page_outside_a_checkout_is_refused(tmp_path, monkeyp
     code, lines = _exit_code(handling_qualities.main, ["--page", "--out", str(tmp_path / "hq")], capsys)
     assert code == 2 and len(lines) == 1 and "--page" in lines[0] and "checkout" in lines[0], lines
     assert not (tmp_path / "hq").exists()
+
+
+def test_dataset_and_form_choices_come_from_the_registries():
+    """Issue 28, item 3: --dataset and --form were typed by hand in six argparse sites; they come
+    from DATASETS and FORMS through one helper each, so no tool names a data set or form itself."""
+    import re
+
+    from pyanalysis.model.datasets import DATASETS
+    from pyanalysis.thesis.forms import FORMS
+    for path in (REPO_ROOT / "pyanalysis" / "cli").glob("*.py"):
+        text = path.read_text()
+        assert not re.search(r'choices=\[?\(?"independent"', text), path.name
+        assert not re.search(r'choices=\[?\(?"derived"', text), path.name
+    help_text = " ".join(accel_transition.parser().format_help().split())
+    assert "{" + ",".join(DATASETS) + "}" in help_text
+    from pyanalysis.cli import export_derivatives
+    import contextlib
+    import io
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf), pytest.raises(SystemExit):
+        export_derivatives.main(["--help"])
+    assert "{" + ",".join(FORMS) + "}" in " ".join(buf.getvalue().split())

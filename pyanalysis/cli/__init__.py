@@ -16,7 +16,7 @@ from pathlib import Path
 
 from ..errors import ModelError
 
-__all__ = ["OneLineParser", "figures_option", "model_root", "path_arg", "positive", "root_label", "root_option", "run",
+__all__ = ["OneLineParser", "dataset_option", "figures_option", "form_option", "model_root", "path_arg", "positive", "root_label", "root_option", "run",
            "writable_folder"]
 
 
@@ -31,6 +31,27 @@ class OneLineParser(argparse.ArgumentParser):
         message : str
         """
         self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def dataset_option(ap: argparse.ArgumentParser) -> None:
+    """``--dataset``, its choices the data-set registry's (:data:`pyanalysis.model.datasets.DATASETS`:
+    issue 28, they were typed by hand in four tools and went stale with a new data set)."""
+    from ..model.datasets import DATASETS
+    ap.add_argument("--dataset", choices=list(DATASETS), default="independent",
+                    help="the P.1127 data set: the independent estimates (default) or a reconstruction "
+                         "from the thesis's reported transition (docs/reconstruction.md)")
+
+
+def form_option(ap: argparse.ArgumentParser, forms=None, help: str | None = None) -> None:
+    """``--form``, its choices the closed form's registry (:data:`pyanalysis.thesis.forms.FORMS`,
+    or the subset ``forms`` a tool evaluates in)."""
+    from ..thesis.forms import FORMS
+    forms = list(FORMS if forms is None else forms)
+    if not set(forms) <= set(FORMS):
+        raise ValueError(f"forms {forms} not all in the registry's {FORMS}")
+    ap.add_argument("--form", choices=forms, default="derived",
+                    help=help or "the form of the closed form: derived exactly (default; what the FDM computes), "
+                                 "Sec. IV as printed, or as the Appendix B program computed it (docs/errata.md)")
 
 
 def figures_option(ap: argparse.ArgumentParser, what: str = "the figures into OUT/figures") -> None:

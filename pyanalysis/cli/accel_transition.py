@@ -14,7 +14,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import OneLineParser, figures_option, model_root, path_arg, positive, root_label, root_option, run, writable_folder
+from . import OneLineParser, dataset_option, figures_option, model_root, path_arg, positive, root_label, root_option, run, writable_folder
 
 PROG = "accel_transition.py"
 
@@ -111,10 +111,7 @@ def parser() -> OneLineParser:
     ap.add_argument("--nozzle0", type=float, default=None,
                     help=f"start nozzle angle, deg, within the actuator's travel ({lo:g}-{hi:g}; "
                          "default: the hover angle, thrust vertical)")
-    ap.add_argument("--dataset", choices=["independent", "reconstructed", "reconstructed-fortran"],
-                    default="independent",
-                    help="the P.1127 data set: the independent estimates (default) or the reconstruction "
-                         "from the thesis's reported transition (docs/reconstruction.md)")
+    dataset_option(ap)
     ap.add_argument("--pitch-control", choices=["hold", "sas"], default="hold",
                     help="who holds the attitude: the attitude hold, the thesis's pilot (default), or the pitch "
                          "SAS with its attitude command (systems/P1127-sas.xml, docs/handling-qualities.md)")

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from . import OneLineParser, model_root, path_arg, positive, root_label, root_option, run, writable_folder
+from . import OneLineParser, dataset_option, form_option, model_root, path_arg, positive, root_label, root_option, run, writable_folder
 
 PROG = "export_derivatives.py"
 
@@ -37,13 +37,8 @@ def main(argv=None) -> int:
                     help="accelerating only: nozzle rate, deg/s (thesis 3.5, the default), as accel_transition.py accepts")
     ap.add_argument("--dv", type=positive("--dv"),
                     help="nonaccelerating only: speed step, ft/s (thesis 10, the default), 1 to 50")
-    ap.add_argument("--dataset", choices=["independent", "reconstructed", "reconstructed-fortran"],
-                    default="independent",
-                    help="the P.1127 data set: the independent estimates (default) or the reconstruction "
-                         "from the thesis's reported transition (docs/reconstruction.md)")
-    ap.add_argument("--form", choices=["derived", "printed", "fortran"], default="derived",
-                    help="the form of the closed form: derived exactly (default; what the FDM computes), "
-                         "Sec. IV as printed, or as the Appendix B program computed it (docs/errata.md)")
+    dataset_option(ap)
+    form_option(ap)
     root_option(ap)
     args = ap.parse_args(argv)
     args.root = model_root(ap, args.root, args.dataset)

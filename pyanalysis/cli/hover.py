@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from . import OneLineParser, figures_option, model_root, path_arg, positive, root_label, root_option, run, writable_folder
+from . import OneLineParser, dataset_option, figures_option, model_root, path_arg, positive, root_label, root_option, run, writable_folder
 
 PROG = "hover.py"
 
@@ -61,10 +61,7 @@ def main(argv=None) -> int:
                     help="flight time after the trim, s (default 30, at most 600)")
     ap.add_argument("--out", type=path_arg("--out"), default=Path("out/hover"),
                     help="output folder, created if needed (default out/hover)")
-    ap.add_argument("--dataset", choices=["independent", "reconstructed", "reconstructed-fortran"],
-                    default="independent",
-                    help="the P.1127 data set: the independent estimates (default) or the reconstruction "
-                         "from the thesis's reported transition (docs/reconstruction.md)")
+    dataset_option(ap)
     figures_option(ap, "OUT/figures/time_history.png")
     root_option(ap)
     args = ap.parse_args(argv)

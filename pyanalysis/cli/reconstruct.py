@@ -13,7 +13,7 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from . import OneLineParser, count, model_root, path_arg, root_option, run, seed, writable_folder
+from . import OneLineParser, count, form_option, model_root, path_arg, root_option, run, seed, writable_folder
 
 PROG = "reconstruct.py"
 
@@ -40,9 +40,10 @@ def main(argv=None, default_docs: Path | None = None) -> int:
     ap.add_argument("--popsize", type=count("--popsize"), default=6, help="population per parameter (6)")
     ap.add_argument("--maxiter", type=count("--maxiter"), default=25, help="generations (25)")
     ap.add_argument("--workers", type=count("--workers"), default=2, help="processes for the global search (2)")
-    ap.add_argument("--form", choices=["derived", "fortran"], default="derived",
-                    help="the closed form the fit evaluates the roots in: derived exactly (default; the data set "
-                         "'reconstructed') or as the thesis's Appendix B program computed it ('reconstructed-fortran')")
+    from ..model.datasets import FIT_FORMS
+    form_option(ap, forms=sorted(set(FIT_FORMS.values())),
+                help="the closed form the fit evaluates the roots in: derived exactly (default; the data set "
+                     "'reconstructed') or as the thesis's Appendix B program computed it ('reconstructed-fortran')")
     ap.add_argument("--page-only", action="store_true", help="rewrite the page from the stored fits")
     root_option(ap, refused=ROOT_REFUSED)
     args = ap.parse_args(argv)

@@ -13,7 +13,7 @@ import math
 import time
 from pathlib import Path
 
-from . import OneLineParser, figures_option, model_root, path_arg, positive, root_label, root_option, run, writable_folder
+from . import OneLineParser, dataset_option, figures_option, model_root, path_arg, positive, root_label, root_option, run, writable_folder
 
 PROG = "steady_transition.py"
 
@@ -39,10 +39,7 @@ def main(argv=None) -> int:
                     help=f"speed step, ft/s (10), within {dv_lo:g}-{dv_hi:g}")
     ap.add_argument("--alpha", type=float, default=6.0,
                     help="angle of attack, deg (6); within the linear lift range with flaps 50")
-    ap.add_argument("--dataset", choices=["independent", "reconstructed", "reconstructed-fortran"],
-                    default="independent",
-                    help="the P.1127 data set: the independent estimates (default) or the reconstruction "
-                         "from the thesis's reported transition (docs/reconstruction.md)")
+    dataset_option(ap)
     figures_option(ap, "the figures into OUT/figures, embedded in report.html")
     root_option(ap)
     ap.add_argument("--quiet", action="store_true", help="no progress line")
