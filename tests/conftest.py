@@ -125,6 +125,15 @@ at_kts = [50, 100]
 """
 
 
+def exit_code(main, argv, capsys):
+    """Run a tool's ``main(argv)`` that must exit (bad input): its exit code and the non-blank
+    lines it wrote on stderr. The one copy (issue 28: it was in seven test files)."""
+    with pytest.raises(SystemExit) as e:
+        main(argv)
+    err = capsys.readouterr().err
+    return e.value.code, [line for line in err.splitlines() if line.strip()]
+
+
 def write_file(tmp_path, text, name="study.toml"):
     """Write ``text`` to ``tmp_path/name``; returns the path."""
     p = tmp_path / name

@@ -11,15 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from conftest import REPO_ROOT
+from conftest import REPO_ROOT, exit_code
 from pyanalysis.cli import accel_transition, export_derivatives, hover, reconstruct, steady_transition, validate_table1
-
-
-def _exit_code(main, argv, capsys):
-    with pytest.raises(SystemExit) as e:
-        main(argv)
-    err = capsys.readouterr().err
-    return e.value.code, [line for line in err.splitlines() if line.strip()]
 
 
 @pytest.mark.parametrize("main,extra", [
@@ -34,7 +27,7 @@ def test_output_folder_is_checked_before_any_work(main, extra, bad, tmp_path, ca
         target.write_text("")
     else:
         target = Path("/proc/p1127-test/x")
-    code, lines = _exit_code(main, ["--out", str(target), *extra], capsys)
+    code, lines = exit_code(main, ["--out", str(target), *extra], capsys)
     assert code == 2 and len(lines) == 1 and "--out" in lines[0], lines
 
 
@@ -43,14 +36,14 @@ def test_output_folder_is_checked_before_any_work(main, extra, bad, tmp_path, ca
     (validate_table1.main, ["--out", "/proc/p1127-test/v.md"]),
 ], ids=["export_derivatives", "validate_table1"])
 def test_output_file_folder_is_checked_first(main, argv, capsys):
-    code, lines = _exit_code(main, argv, capsys)
+    code, lines = exit_code(main, argv, capsys)
     assert code == 2 and len(lines) == 1 and "--out" in lines[0], lines
 
 
 @pytest.mark.parametrize("main", [accel_transition.main, steady_transition.main, hover.main, validate_table1.main])
 def test_an_empty_output_path_is_refused(main, capsys):
     """--out "" is the current folder to pathlib: the outputs went into the repository's root."""
-    code, lines = _exit_code(main, ["--out", ""], capsys)
+    code, lines = exit_code(main, ["--out", ""], capsys)
     assert code == 2 and len(lines) == 1 and "--out" in lines[0], lines
 
 
@@ -59,7 +52,7 @@ def test_page_tools_outside_a_checkout_ask_for_the_folder(main, tmp_path, monkey
     """Issue 21, D10: the installed p1127-reconstruct made ./docs wherever it ran. Without a
     checkout (default None) the tools ask for --docs / --out and write nothing."""
     monkeypatch.chdir(tmp_path)
-    code, lines = _exit_code(main, ["--page-only"] if main is reconstruct.main else [], capsys)
+    code, lines = exit_code(main, ["--page-only"] if main is reconstruct.main else [], capsys)
     assert code == 2 and len(lines) == 1 and "not a checkout" in lines[0], lines
     assert list(tmp_path.iterdir()) == []
 
@@ -119,7 +112,7 @@ def test_handling_qualities_page_outside_a_checkout_is_refused(tmp_path, monkeyp
     refused in one line before anything is flown or written."""
     from pyanalysis.cli import handling_qualities
     monkeypatch.setattr(handling_qualities, "checkout_root", lambda: None)
-    code, lines = _exit_code(handling_qualities.main, ["--page", "--out", str(tmp_path / "hq")], capsys)
+    code, lines = exit_code(handling_qualities.main, ["--page", "--out", str(tmp_path / "hq")], capsys)
     assert code == 2 and len(lines) == 1 and "--page" in lines[0] and "checkout" in lines[0], lines
     assert not (tmp_path / "hq").exists()
 

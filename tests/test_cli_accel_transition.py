@@ -10,16 +10,9 @@ import sys
 import pandas as pd
 import pytest
 
-from conftest import REPO_ROOT
+from conftest import REPO_ROOT, exit_code
 from pyanalysis.cli import accel_transition
 from pyanalysis.fdm.transitions import minimum_rate_dps, script_end_s
-
-
-def _exit_code(main, argv, capsys):
-    with pytest.raises(SystemExit) as e:
-        main(argv)
-    err = capsys.readouterr().err
-    return e.value.code, [line for line in err.splitlines() if line.strip()]
 
 
 def test_slow_rate_is_refused_first_with_its_limit(capsys):
@@ -27,12 +20,12 @@ def test_slow_rate_is_refused_first_with_its_limit(capsys):
     with the limit, instead of failing after the whole flight; --help states the limit."""
     slowest = minimum_rate_dps()
     assert slowest == pytest.approx(84.0 / script_end_s())
-    code, lines = _exit_code(accel_transition.main, ["--rate", f"{0.9 * slowest:g}", "--out", "x"], capsys)
+    code, lines = exit_code(accel_transition.main, ["--rate", f"{0.9 * slowest:g}", "--out", "x"], capsys)
     assert code == 2 and len(lines) == 1 and f"{slowest:.3g}" in lines[0]
     assert f"{slowest:.2f} deg/s" in " ".join(accel_transition.parser().format_help().split())
 
 
-def test_slow_transition_exit_code(tmp_path):
+def test_slow_transitionexit_code(tmp_path):
     out = subprocess.run([sys.executable, str(REPO_ROOT / "scripts" / "accel_transition.py"), "--rate", "0.3",
                           "--nozzle0", "30", "--out", str(tmp_path), "--quiet"], capture_output=True, text=True,
                          timeout=120)
@@ -48,7 +41,7 @@ def test_slow_transition_exit_code(tmp_path):
     (["--nozzle0", "1e-300"], "--nozzle0"), (["--nozzle0", "0.02"], "--nozzle0"),
 ], ids=["nozzle0 0", "rate 1e9", "rate 101", "nozzle0 1e-300", "nozzle0 under a frame"])
 def test_accel_transition_refuses_what_it_cannot_fly(argv, option, capsys):
-    code, lines = _exit_code(accel_transition.main, [*argv, "--out", "x"], capsys)
+    code, lines = exit_code(accel_transition.main, [*argv, "--out", "x"], capsys)
     assert code == 2 and len(lines) == 1 and option in lines[0], lines
 
 

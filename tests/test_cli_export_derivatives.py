@@ -7,12 +7,7 @@ import pytest
 
 from pyanalysis.cli import export_derivatives
 
-
-def _exit_code(main, argv, capsys):
-    with pytest.raises(SystemExit) as e:
-        main(argv)
-    err = capsys.readouterr().err
-    return e.value.code, [line for line in err.splitlines() if line.strip()]
+from conftest import exit_code
 
 
 @pytest.mark.parametrize("argv,option", [
@@ -25,7 +20,7 @@ def _exit_code(main, argv, capsys):
 def test_export_derivatives_ranges(argv, option, capsys):
     """The thesis ports' steps have the same clear limits as the FDM scripts (--dt 1e-5 and
     --dv 0.001 used to run without bound; --dt 1e9 wrote V = 1e9 kt)."""
-    code, lines = _exit_code(export_derivatives.main, [*argv, "--out", "x.csv"], capsys)
+    code, lines = exit_code(export_derivatives.main, [*argv, "--out", "x.csv"], capsys)
     assert code == 2 and len(lines) == 1 and option in lines[0], lines
 
 
@@ -37,7 +32,7 @@ def test_export_derivatives_ranges(argv, option, capsys):
 def test_export_derivatives_refuses_the_other_transitions_options(argv, option, capsys):
     """An option of the other transition used to be accepted and ignored (the file was
     byte-identical to the default's)."""
-    code, lines = _exit_code(export_derivatives.main, [*argv, "--out", "x.csv"], capsys)
+    code, lines = exit_code(export_derivatives.main, [*argv, "--out", "x.csv"], capsys)
     assert code == 2 and len(lines) == 1 and option in lines[0] and "only" in lines[0], lines
 
 

@@ -11,16 +11,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import REPO_ROOT
+from conftest import REPO_ROOT, exit_code
 from pyanalysis.cli import frequency_response as tool
 from pyanalysis.report.frequency import DOUBLET_UNITS, FREQUENCY_UNITS
 
 
 def _exit_code(argv, capsys):
-    with pytest.raises(SystemExit) as e:
-        tool.main(argv)
-    err = capsys.readouterr().err
-    return e.value.code, [line for line in err.splitlines() if line.strip()]
+    return exit_code(tool.main, argv, capsys)
 
 
 @pytest.mark.parametrize("argv,option", [

@@ -8,16 +8,11 @@ import pytest
 
 from pyanalysis.cli import hover
 
-
-def _exit_code(main, argv, capsys):
-    with pytest.raises(SystemExit) as e:
-        main(argv)
-    err = capsys.readouterr().err
-    return e.value.code, [line for line in err.splitlines() if line.strip()]
+from conftest import exit_code
 
 
 def test_hover_duration_has_a_limit(capsys):
-    code, lines = _exit_code(hover.main, ["--duration", "1e9", "--out", "x"], capsys)
+    code, lines = exit_code(hover.main, ["--duration", "1e9", "--out", "x"], capsys)
     assert code == 2 and len(lines) == 1 and "--duration" in lines[0], lines
 
 

@@ -6,18 +6,13 @@ import pytest
 
 from pyanalysis.cli import steady_transition
 
-
-def _exit_code(main, argv, capsys):
-    with pytest.raises(SystemExit) as e:
-        main(argv)
-    err = capsys.readouterr().err
-    return e.value.code, [line for line in err.splitlines() if line.strip()]
+from conftest import exit_code
 
 
 @pytest.mark.parametrize("dv", ["0.001", "0.5", "500"])
 def test_steady_speed_step_has_a_clear_limit(dv, capsys):
     """--dv 0.001 used to run without bound (600,000 trims): the step must lie within 1-50 ft/s."""
-    code, lines = _exit_code(steady_transition.main, ["--dv", dv, "--out", "x"], capsys)
+    code, lines = exit_code(steady_transition.main, ["--dv", dv, "--out", "x"], capsys)
     assert code == 2 and len(lines) == 1 and "--dv" in lines[0] and "1 to 50 ft/s" in lines[0], lines
 
 
