@@ -84,3 +84,12 @@ def test_quick_start_shows_what_the_main_job_prints(tmp_path, capsys):
     assert printed[:-1] == block[:-1]
     assert printed[-1].startswith(f"wrote {tmp_path / 'accel_transition'}/ (timeseries.csv, derivatives.csv, ")
     assert block[-1].startswith("wrote out/accel_transition/ (") and "figures/" in printed[-1]
+
+
+def test_the_layout_table_lists_every_package():
+    """Issue 28, item 4: the README's layout table left out handling/, identification/ and
+    studies/ (28 % of the package). Every subpackage of pyanalysis/ has a row."""
+    text = (REPO_ROOT / "README.md").read_text()
+    packages = sorted(p.parent.name for p in (REPO_ROOT / "pyanalysis").glob("*/__init__.py"))
+    missing = [name for name in packages if f"| `pyanalysis/{name}/` |" not in text]
+    assert not missing, missing
