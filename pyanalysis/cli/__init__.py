@@ -35,7 +35,12 @@ class OneLineParser(argparse.ArgumentParser):
 
 def dataset_option(ap: argparse.ArgumentParser) -> None:
     """``--dataset``, its choices the data-set registry's (:data:`pyanalysis.model.datasets.DATASETS`:
-    issue 28, they were typed by hand in four tools and went stale with a new data set)."""
+    issue 28, they were typed by hand in four tools).
+
+    Parameters
+    ----------
+    ap : argparse.ArgumentParser
+    """
     from ..model.datasets import DATASETS
     ap.add_argument("--dataset", choices=list(DATASETS), default="independent",
                     help="the P.1127 data set: the independent estimates (default) or a reconstruction "
@@ -44,7 +49,16 @@ def dataset_option(ap: argparse.ArgumentParser) -> None:
 
 def form_option(ap: argparse.ArgumentParser, forms=None, help: str | None = None) -> None:
     """``--form``, its choices the closed form's registry (:data:`pyanalysis.thesis.forms.FORMS`,
-    or the subset ``forms`` a tool evaluates in)."""
+    or the subset ``forms`` a tool evaluates in).
+
+    Parameters
+    ----------
+    ap : argparse.ArgumentParser
+    forms : sequence of str, optional
+        The forms the tool takes, each one of FORMS; default all.
+    help : str, optional
+        The option's help; default the three forms described.
+    """
     from ..thesis.forms import FORMS
     forms = list(FORMS if forms is None else forms)
     if not set(forms) <= set(FORMS):

@@ -259,6 +259,11 @@ def nozzle_range_deg(root: Path | str | None = None) -> tuple[float, float]:
     ----------
     root : path, optional
         A JSBSim root; default :func:`jsbsim_root`.
+
+    Examples
+    --------
+    >>> nozzle_range_deg()
+    (0.0, 98.5)
     """
     return clip_range("fcs/nozzle-actuator", root)
 
@@ -313,6 +318,13 @@ def hover_nozzle_deg(theta_deg: float, engine_offset_deg: float | None = None,
         (a data set's own, ``AircraftData.prop("propulsion/pegasus/engine-offset-deg")``, if given).
     root : path, optional
         The JSBSim root whose ``systems/Pegasus.xml`` declares the offset; default :func:`jsbsim_root`.
+
+    Examples
+    --------
+    At the transition's 6 deg attitude, with the model's engine offset of 0 deg:
+
+    >>> hover_nozzle_deg(6.0)
+    84.0
     """
     offset = declared("propulsion/pegasus/engine-offset-deg", root) if engine_offset_deg is None else engine_offset_deg
     return 90.0 - theta_deg - offset

@@ -31,6 +31,13 @@ def throttle_norm(rpm_pct: float) -> float:
     ----------
     rpm_pct : float
         Engine speed [% of maximum], 50 to 100.
+
+    Examples
+    --------
+    The transition's 95 % RPM is nine tenths of the lever:
+
+    >>> throttle_norm(95.0)
+    0.9
     """
     return (rpm_pct - 50.0) / 50.0
 
@@ -106,7 +113,14 @@ class FlightState:
 
     @classmethod
     def from_airspeed(cls, V_kts: float, alpha_deg: float, **kw) -> "FlightState":
-        """State at true airspeed ``V_kts`` [kt] and angle of attack ``alpha_deg`` [deg]."""
+        """State at true airspeed ``V_kts`` [kt] and angle of attack ``alpha_deg`` [deg].
+
+        Examples
+        --------
+        >>> s = FlightState.from_airspeed(100.0, 5.0, theta_deg=5.0)
+        >>> round(float(s.u_fps), 2), round(float(s.w_fps), 2), round(s.V_fps / KTS_TO_FPS, 9)
+        (168.14, 14.71, 100.0)
+        """
         V = V_kts * KTS_TO_FPS
         a = np.radians(alpha_deg)
         return cls(u_fps=V * np.cos(a), w_fps=V * np.sin(a), **kw)
