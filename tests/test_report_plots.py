@@ -310,9 +310,9 @@ def test_constant_derivative_is_not_plotted_as_noise(closing):
 
 
 def test_figure_titles_name_the_data_set(closing):
-    """Inside dataset_label the figure titles name the data set (every output names its own)."""
-    with plots.dataset_label("reconstructed"):
-        fig = plots._performance_figure(_timeseries(), "accelerating")
+    """Given a data set, the figure titles name it (every output names its own); passed to the
+    figures explicitly (issue 28, item 3: it reached them through a ContextVar)."""
+    fig = plots._performance_figure(_timeseries(), "accelerating", dataset="reconstructed")
     closing(fig)
     assert "(reconstructed data set)" in fig._suptitle.get_text()
     fig2 = plots._performance_figure(_timeseries(), "accelerating")

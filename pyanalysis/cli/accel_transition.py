@@ -217,14 +217,13 @@ def _write_flight(args, out, tr, ds: str) -> None:
     from ..report.linear_models import write_linear_models
     write_linear_models(tr.points, out, f"{ds} accelerating transition")
     if args.figures:  # the figures that need no derivative table: about half the drawing
-        from ..report.plots import dataset_label, performance_figures, time_history_figure
+        from ..report.plots import performance_figures, time_history_figure
         lateral_roots_figure(lateral_root_table(tr.points), out / "figures" / "lateral_roots.png",
                              f"{ds}: lateral roots along the accelerating transition (JSBSim)")
         time_history_figure(tr.timeseries, out / "figures" / "time_history.png", TIMESERIES_UNITS,
                             f"{ds}: the accelerating transition flown in JSBSim ({args.rate:g} deg/s, "
                             f"{args.pitch_control}), against time")
-        with dataset_label(args.dataset):
-            performance_figures(tr.timeseries, out / "figures", transition="accelerating")
+        performance_figures(tr.timeseries, out / "figures", transition="accelerating", dataset=args.dataset)
 
 
 def _write(args, out, tr, progress, t0, fdm=None, shown=None) -> int:
@@ -264,19 +263,17 @@ def _write_rest(args, out, tr, progress, t0, fdm, shown, ds, flight_tables) -> i
                                               + table1_markdown(derivs) + "\n")
     if args.figures:
         progress("drawing figures")
-        from ..report.plots import dataset_label, derivative_figures, stalled_spans_kts
-        with dataset_label(args.dataset):
-            derivative_figures(derivs, out / "figures", transition="accelerating",
-                               stalled_kts=stalled_spans_kts(tr.timeseries))
+        from ..report.plots import derivative_figures, stalled_spans_kts
+        derivative_figures(derivs, out / "figures", transition="accelerating",
+                           stalled_kts=stalled_spans_kts(tr.timeseries), dataset=args.dataset)
     if tr.cross_check is not None:
         progress("FGLinearization cross-check")
         tr.cross_check.attach(tr.points)
     roots = root_table(tr.points)
     write_csv(root_table(tr.points, lateral=True), out / "roots.csv", ROOT_UNITS, f"{ds} accelerating transition: roots about the CG")
     if args.figures:
-        from ..report.plots import dataset_label, root_figures
-        with dataset_label(args.dataset):
-            root_figures(roots, out / "figures", transition="accelerating")  # with the cross-check's roots
+        from ..report.plots import root_figures
+        root_figures(roots, out / "figures", transition="accelerating", dataset=args.dataset)  # with the cross-check's
     from ..fdm.envelope import envelope_warnings
     from ..report.run_report import FIGURE_CAPTIONS, transition_report
     warnings = envelope_warnings(tr, fdm)

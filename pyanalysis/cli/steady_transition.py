@@ -112,10 +112,9 @@ def main(argv=None) -> int:
                                                   + table1_markdown(pd.concat([derivs, hs], ignore_index=True)) + "\n")
         if args.figures:
             progress("drawing figures")
-            from ..report.plots import dataset_label, transition_figures
-            with dataset_label(args.dataset):
-                transition_figures(tr.timeseries, pd.concat([derivs, hs], ignore_index=True), roots, out / "figures",
-                                   transition="nonaccelerating")
+            from ..report.plots import transition_figures
+            transition_figures(tr.timeseries, pd.concat([derivs, hs], ignore_index=True), roots, out / "figures",
+                               transition="nonaccelerating", dataset=args.dataset)
         ts = tr.timeseries
         js = roots[roots.source == "jsbsim"]
         unstable = js[js.re > 0]

@@ -40,8 +40,6 @@ inside :func:`matplotlib.rc_context`, and closes every figure it opens.
 
 from __future__ import annotations
 
-import contextlib
-import contextvars
 import functools
 from pathlib import Path
 from typing import Iterable, Sequence
@@ -63,7 +61,6 @@ from ..derivatives import DERIVATIVES, UNITS  # noqa: E402
 
 __all__ = [
     "STYLE",
-    "dataset_label",
     "TRANSITIONS",
     "PERFORMANCE_REQUIRED",
     "DERIVATIVE_REQUIRED",
@@ -222,25 +219,6 @@ _NOTE = dict(fontsize="x-small", color="0.3",
              bbox=dict(facecolor="white", alpha=0.8, edgecolor="none", pad=1.0))
 
 
-_DATASET = contextvars.ContextVar("dataset", default=None)
-
-
-@contextlib.contextmanager
-def dataset_label(dataset: str | None):
-    """Name the data set (``independent``, ``reconstructed``) in the titles of the figures
-    drawn inside the ``with`` block.
-
-    Parameters
-    ----------
-    dataset : str or None
-    """
-    token = _DATASET.set(dataset)
-    try:
-        yield
-    finally:
-        _DATASET.reset(token)
-
-
 def _styled(func):
     """Run ``func`` inside :func:`matplotlib.rc_context` with the module's style."""
     @functools.wraps(func)
@@ -317,11 +295,12 @@ def thesis_caption(transition: str, group: str, key) -> str:
     return f"cf. thesis Fig. {n}"
 
 
-def _figure_caption(transition: str, group: str) -> str:
-    """The title of a figure: the transition, what is plotted, the thesis figures."""
+def _figure_caption(transition: str, group: str, dataset: str | None = None) -> str:
+    """The title of a figure: the transition (and the data set, if named), what is plotted, the
+    thesis figures."""
     lead = f"{_check_transition(transition).capitalize()} transition"
-    if _DATASET.get():
-        lead += f" ({_DATASET.get()} data set)"
+    if dataset:
+        lead += f" ({dataset} data set)"
     if group == "performance":
         if transition == "accelerating":
             return f"{lead}: performance (cf. thesis Figs. 15, 17, 18)"
@@ -463,7 +442,7 @@ def _span_limits(y: np.ndarray, margin: float = 0.05) -> tuple[float, float]:
 # --------------------------------------------------------------------------- performance
 
 @_styled
-def _performance_figure(timeseries: pd.DataFrame, transition: str):
+def _performance_figure(timeseries: pd.DataFrame, transition: str, dataset: str | None = None):
     """Build (not save) the performance figure; the caller closes it."""
     _require(timeseries, PERFORMANCE_REQUIRED, "timeseries")
     _check_transition(transition)
@@ -475,7 +454,7 @@ def _performance_figure(timeseries: pd.DataFrame, transition: str):
     v = v[order]
     fig, axs = plt.subplots(1, 3, figsize=(13.0, 3.9), dpi=DPI)
     fig.subplots_adjust(left=0.055, right=0.99, bottom=0.13, top=0.83, wspace=0.24)
-    fig.suptitle(_figure_caption(transition, "performance"), x=0.01, ha="left", fontsize="medium")
+    fig.suptitle(_figure_caption(transition, "performance", dataset), x=0.01, ha="left", fontsize="medium")
     for ax, (col, ylabel, title) in zip(axs, _PERFORMANCE_PANELS):
         y = _numeric(ts[col])[order]
         ok = np.isfinite(v) & np.isfinite(y)
@@ -517,7 +496,7 @@ def _performance_figure(timeseries: pd.DataFrame, transition: str):
 
 @_styled
 def performance_figures(timeseries: pd.DataFrame, out_dir: Path | str,
-                        transition: str = "accelerating") -> list[Path]:
+                        transition: str = "accelerating", dataset: str | None = None) -> list[Path]:
     """Plot nozzle angle, angle of attack and climb angle against speed (thesis Figs. 15-18).
 
     One figure of three panels. The angle-of-attack and climb-angle panels
@@ -539,6 +518,9 @@ def performance_figures(timeseries: pd.DataFrame, out_dir: Path | str,
     transition : {"accelerating", "nonaccelerating"}, optional
         Which transition the data are; sets the captions.
 
+    dataset : str, optional
+        The data set the figures are of (``independent``, ``reconstructed``, ...), named in
+        their titles; default none named.
     Returns
     -------
     list of pathlib.Path
@@ -550,7 +532,7 @@ def performance_figures(timeseries: pd.DataFrame, out_dir: Path | str,
         If a required column is missing (the message names it), or
         ``transition`` is unknown.
     """
-    fig = _performance_figure(timeseries, transition)
+    fig = _performance_figure(timeseries, transition, dataset)
     return [save_figure(fig, _out(out_dir) / FILE_NAMES[0])]
 
 
@@ -616,7 +598,7 @@ class _DerivativeGrid:
         self._added: list = []
 
     @_styled
-    def draw(self, derivatives: pd.DataFrame, axes: str, transition: str, stalled_kts=()):
+    def draw(self, derivatives: pd.DataFrame, axes: str, transition: str, stalled_kts=(), dataset: str | None = None):
         """Draw the rows of ``derivatives`` in ``axes``, ``stalled_kts`` spans shaded; returns :attr:`fig`."""
         _require(derivatives, DERIVATIVE_REQUIRED, "derivatives")
         _check_transition(transition)
@@ -628,7 +610,7 @@ class _DerivativeGrid:
         src = rows["source"].astype(str).to_numpy()
         sources = _sources(src)
         masks = {s: (src == s) & np.isfinite(v) for s in sources}
-        self.fig.suptitle(_figure_caption(transition, axes), x=0.01, ha="left", fontsize="medium")
+        self.fig.suptitle(_figure_caption(transition, axes, dataset), x=0.01, ha="left", fontsize="medium")
         handles: dict[str, Line2D] = {}
         drawn: dict[str, list] = {}
         drawn_x: dict[str, list] = {}
@@ -685,20 +667,21 @@ class _DerivativeGrid:
         return path
 
 
-def _derivative_figure(derivatives: pd.DataFrame, axes: str, transition: str):
+def _derivative_figure(derivatives: pd.DataFrame, axes: str, transition: str, dataset: str | None = None):
     """Build (not save) the derivative figure of one axes; the caller closes it."""
     _require(derivatives, DERIVATIVE_REQUIRED, "derivatives")
     _check_transition(transition)
     grid = _DerivativeGrid()
     try:
-        return grid.draw(derivatives, axes, transition)
+        return grid.draw(derivatives, axes, transition, dataset=dataset)
     except BaseException:
         plt.close(grid.fig)
         raise
 
 
 def derivative_figures(derivatives: pd.DataFrame, out_dir: Path | str, transition: str = "accelerating",
-                       axes: Sequence[str] = DERIVATIVE_AXES, stalled_kts: Sequence = ()) -> list[Path]:
+                       axes: Sequence[str] = DERIVATIVE_AXES, stalled_kts: Sequence = (),
+                       dataset: str | None = None) -> list[Path]:
     """Plot the ten longitudinal derivatives against speed, a figure per axes system.
 
     Each figure is a 2 x 5 grid, one panel per name of
@@ -727,6 +710,9 @@ def derivative_figures(derivatives: pd.DataFrame, out_dir: Path | str, transitio
     stalled_kts : sequence of (float, float), optional
         Airspeed spans [kt] shaded as the airfoils stalled (:func:`stalled_spans_kts`).
 
+    dataset : str, optional
+        The data set the figures are of (``independent``, ``reconstructed``, ...), named in
+        their titles; default none named.
     Returns
     -------
     list of pathlib.Path
@@ -745,7 +731,7 @@ def derivative_figures(derivatives: pd.DataFrame, out_dir: Path | str, transitio
     try:
         paths = []
         for a in axes:
-            grid.draw(derivatives, a, transition, stalled_kts)
+            grid.draw(derivatives, a, transition, stalled_kts, dataset=dataset)
             paths.append(grid.save(out / f"derivatives_{a}.png"))
     finally:
         plt.close(grid.fig)
@@ -800,7 +786,7 @@ def _root_scatter(ax, re_, im, v, norm, marker, size, z, hollow: bool):
 
 
 @_styled
-def _roots_figure(roots: pd.DataFrame, transition: str):
+def _roots_figure(roots: pd.DataFrame, transition: str, dataset: str | None = None):
     """Build (not save) the roots figure; the caller closes it."""
     _require(roots, ROOT_REQUIRED, "roots")
     _check_transition(transition)
@@ -827,7 +813,7 @@ def _roots_figure(roots: pd.DataFrame, transition: str):
     fig, axs = plt.subplots(nrows, ncols, figsize=(6.0 * ncols, height), squeeze=False, dpi=DPI)
     fig.subplots_adjust(left=0.07 * 2 / ncols, right=1.0 - 0.115 * 2 / ncols, bottom=0.55 / height,
                         top=1.0 - 0.8 / height, wspace=0.22, hspace=0.32)
-    fig.suptitle(_figure_caption(transition, "roots"), x=0.01, ha="left", fontsize="medium")
+    fig.suptitle(_figure_caption(transition, "roots", dataset), x=0.01, ha="left", fontsize="medium")
     norm, cticks = _speed_norm(v[ok])
     mappable = None
     for (label, i, half), ax in zip(panels, axs.flat):
@@ -872,7 +858,8 @@ def _roots_figure(roots: pd.DataFrame, transition: str):
 
 
 @_styled
-def root_figures(roots: pd.DataFrame, out_dir: Path | str, transition: str = "accelerating") -> list[Path]:
+def root_figures(roots: pd.DataFrame, out_dir: Path | str, transition: str = "accelerating",
+                 dataset: str | None = None) -> list[Path]:
     """Plot the stability roots in the complex plane, a panel per speed band.
 
     The bands are the thesis's (:data:`ROOT_BANDS_KTS`): 0-30 and 30+ kt for
@@ -895,6 +882,9 @@ def root_figures(roots: pd.DataFrame, out_dir: Path | str, transition: str = "ac
     transition : {"accelerating", "nonaccelerating"}, optional
         Which transition the data are; sets the bands and captions.
 
+    dataset : str, optional
+        The data set the figures are of (``independent``, ``reconstructed``, ...), named in
+        their titles; default none named.
     Returns
     -------
     list of pathlib.Path
@@ -906,7 +896,7 @@ def root_figures(roots: pd.DataFrame, out_dir: Path | str, transition: str = "ac
         If a required column is missing (the message names it), or
         ``transition`` is unknown.
     """
-    fig = _roots_figure(roots, transition)
+    fig = _roots_figure(roots, transition, dataset)
     return [save_figure(fig, _out(out_dir) / FILE_NAMES[-1])]
 
 
@@ -914,7 +904,7 @@ def root_figures(roots: pd.DataFrame, out_dir: Path | str, transition: str = "ac
 
 def transition_figures(timeseries: pd.DataFrame | None, derivatives: pd.DataFrame | None,
                        roots: pd.DataFrame | None, out_dir: Path | str,
-                       transition: str = "accelerating") -> list[Path]:
+                       transition: str = "accelerating", dataset: str | None = None) -> list[Path]:
     """Write the five figures of a transition (:data:`FILE_NAMES`).
 
     Parameters
@@ -929,6 +919,9 @@ def transition_figures(timeseries: pd.DataFrame | None, derivatives: pd.DataFram
     transition : {"accelerating", "nonaccelerating"}, optional
         Which transition the tables are; sets the captions and root bands.
 
+    dataset : str, optional
+        The data set the figures are of (``independent``, ``reconstructed``, ...), named in
+        their titles; default none named.
     Returns
     -------
     list of pathlib.Path
@@ -950,11 +943,12 @@ def transition_figures(timeseries: pd.DataFrame | None, derivatives: pd.DataFram
             _require(df, cols, what)
     paths: list[Path] = []
     if timeseries is not None:
-        paths += performance_figures(timeseries, out_dir, transition)
+        paths += performance_figures(timeseries, out_dir, transition, dataset)
     if derivatives is not None:
-        paths += derivative_figures(derivatives, out_dir, transition, stalled_kts=stalled_spans_kts(timeseries))
+        paths += derivative_figures(derivatives, out_dir, transition, stalled_kts=stalled_spans_kts(timeseries),
+                                    dataset=dataset)
     if roots is not None:
-        paths += root_figures(roots, out_dir, transition)
+        paths += root_figures(roots, out_dir, transition, dataset)
     return paths
 
 
