@@ -96,3 +96,29 @@ def test_the_t0_row_holds_the_controls_that_fly(accelerating):
     for col in ("stick_in", "tail_incidence_deg", "rcs_moment_lbft"):
         steps = np.abs(np.diff(ts[col].to_numpy()[:3]))
         assert steps[0] <= 3.0 * steps[1], (col, steps)
+
+
+@pytest.mark.parametrize("rate, nozzle0, argument, says", [
+    (100.0, None, "rate_dps", "above 90 deg/s"),
+    (0.1, None, "rate_dps", "needs at least 0.28 deg/s"),   # 84 deg over the script's 300 s
+    (3.5, 120.0, "nozzle0_deg", "outside the actuator's 0 to 98.5 deg"),
+    (3.5, 0.02, "nozzle0_deg", "already aft"),               # under one frame's 3.5/120 = 0.029 deg
+])
+def test_one_check_of_the_rate_and_start_angle_for_the_tool_and_the_library(rate, nozzle0, argument, says, capsys):
+    """Issue 28, item 3: the rate limits were checked in two places with two messages. The
+    library's check and the tool's refusal are one: the same words, the tool's naming its
+    option. The limits: the nozzle drive's 90 deg/s, the hover angle over the script's 300 s end
+    time, the actuator's 0-98.5 deg travel (systems/P1127-fcs.xml) and one frame's retraction."""
+    from conftest import exit_code
+
+    from pyanalysis.cli import accel_transition
+    from pyanalysis.fdm.transitions import TransitionInputError, check_transition
+    with pytest.raises(TransitionInputError, match=says) as e:
+        check_transition(rate, nozzle0)
+    assert e.value.argument == argument
+    argv = ["--rate", f"{rate:g}", "--out", "x"] + ([] if nozzle0 is None else ["--nozzle0", f"{nozzle0:g}"])
+    code, lines = exit_code(accel_transition.main, argv, capsys)
+    option = {"rate_dps": "--rate", "nozzle0_deg": "--nozzle0"}[argument]
+    assert code == 2 and lines == [f"accel_transition.py: error: {option} {e.value}"]
+    with pytest.raises(TransitionInputError, match=says):
+        fly_accelerating(rate_dps=rate, nozzle0_deg=nozzle0)

@@ -133,25 +133,15 @@ def main(argv=None) -> int:
     argv : list of str, optional
         Arguments (default ``sys.argv[1:]``).
     """
-    from ..fdm.transitions import MAXIMUM_RATE_DPS, minimum_rate_dps
-    from ..model import nozzle_range_deg
+    from ..fdm.transitions import TransitionInputError, check_transition
 
     ap = parser()
     args = ap.parse_args(argv)
     args.root = model_root(ap, args.root, args.dataset)
-    lo, hi = nozzle_range_deg(args.root)
-    if args.nozzle0 is not None and not lo <= args.nozzle0 <= hi:
-        ap.error(f"--nozzle0 {args.nozzle0:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
-    frame_deg = args.rate / 120.0  # what the nozzles retract in one of JSBSim's frames
-    if args.nozzle0 is not None and args.nozzle0 - lo < frame_deg:
-        ap.error(f"--nozzle0 {args.nozzle0:g} deg: the nozzles are already aft (less than one frame's "
-                 f"{frame_deg:.3g} deg to retract at {args.rate:g} deg/s)")
-    if args.rate > MAXIMUM_RATE_DPS:
-        ap.error(f"--rate {args.rate:g} deg/s is above {MAXIMUM_RATE_DPS:g} deg/s, the nozzle drive's rate")
-    slowest = minimum_rate_dps(nozzle0_deg=args.nozzle0, root=args.root)
-    if args.rate < slowest:
-        ap.error(f"--rate {args.rate:g} deg/s is too slow: the script runs at most its end time, "
-                 f"which needs at least {slowest:.3g} deg/s from this start angle")
+    try:
+        check_transition(args.rate, args.nozzle0, root=args.root)
+    except TransitionInputError as e:
+        ap.error(f"{ {'rate_dps': '--rate', 'nozzle0_deg': '--nozzle0'}[e.argument]} {e}")
     out = writable_folder(ap, "--out", args.out, keep=False)
     from . import staged
     stage = staged(out, PROG, vars(args))  # refused here, before the flight, if not this tool's

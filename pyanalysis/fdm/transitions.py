@@ -45,7 +45,8 @@ if TYPE_CHECKING:  # pandas is imported where the timeseries is first made into 
 
 __all__ = ["SamplePoint", "Transition", "fly_accelerating", "fly_steady", "fly_states", "fly_script", "linearize_point",
            "TIMESERIES", "TIMESERIES_UNITS", "DV_RANGE_FPS", "MAXIMUM_RATE_DPS", "DEPARTURE_ATTITUDE_DEG",
-           "DEPARTURE_HEIGHT_FT", "PITCH_CONTROLS", "minimum_rate_dps", "script_end_s"]
+           "DEPARTURE_HEIGHT_FT", "PITCH_CONTROLS", "TransitionInputError", "check_transition", "minimum_rate_dps",
+           "script_end_s"]
 
 TIMESERIES = {
     "t_s": "simulation/sim-time-sec", "V_kts": "velocities/vtrue-kts", "alpha_deg": "aero/alpha-deg",
@@ -282,6 +283,57 @@ def minimum_rate_dps(theta_deg: float = 6.0, nozzle0_deg: float | None = None,
     return start / script_end_s()
 
 
+class TransitionInputError(InputError):
+    """A nozzle rate or start angle the accelerating transition cannot be flown at;
+    :attr:`argument` names which (``"rate_dps"`` or ``"nozzle0_deg"``), for a tool's option."""
+
+    def __init__(self, message: str, argument: str):
+        super().__init__(message)
+        self.argument = argument
+
+
+def check_transition(rate_dps: float, nozzle0_deg: float | None = None, theta_deg: float = 6.0,
+                     root: Path | str | None = None) -> None:
+    """The one check of the accelerating transition's nozzle rate and start angle (issue 28:
+    the tool and :func:`fly_accelerating` checked them in two places with two messages).
+
+    Parameters
+    ----------
+    rate_dps : float
+        Nozzle retraction rate [deg/s]: positive, at most :data:`MAXIMUM_RATE_DPS`, at least
+        :func:`minimum_rate_dps` (the script's end time bounds the flight).
+    nozzle0_deg : float, optional
+        Start angle [deg], within the actuator's travel and more than one frame's retraction
+        above its aft stop; default the hover angle.
+    theta_deg : float
+        The attitude held [deg] (sets the hover angle).
+    root : path, optional
+        The JSBSim root (its travel and engine offset); default the package's model.
+
+    Raises
+    ------
+    TransitionInputError
+        Naming the value, the limit and the argument.
+    """
+    if not rate_dps > 0:
+        raise TransitionInputError(f"{rate_dps:g} deg/s: the nozzle rate must be positive", "rate_dps")
+    if rate_dps > MAXIMUM_RATE_DPS:
+        raise TransitionInputError(f"{rate_dps:g} deg/s is above {MAXIMUM_RATE_DPS:g} deg/s, the nozzle drive's rate",
+                                   "rate_dps")
+    lo, hi = nozzle_range_deg(root)
+    if nozzle0_deg is not None and not lo <= nozzle0_deg <= hi:
+        raise TransitionInputError(f"{nozzle0_deg:g} deg is outside the actuator's {lo:g} to {hi:g} deg", "nozzle0_deg")
+    start = hover_nozzle_deg(theta_deg, root=root) if nozzle0_deg is None else nozzle0_deg
+    frame_deg = rate_dps / 120.0  # what the nozzles retract in one of JSBSim's frames
+    if start - lo < frame_deg:
+        raise TransitionInputError(f"{start:g} deg: the nozzles are already aft (less than one frame's "
+                                   f"{frame_deg:.3g} deg to retract at {rate_dps:g} deg/s)", "nozzle0_deg")
+    slowest = minimum_rate_dps(theta_deg, nozzle0_deg, root)
+    if rate_dps < slowest:
+        raise TransitionInputError(f"{rate_dps:g} deg/s is too slow: from {start:g} deg the script (end time "
+                                   f"{script_end_s():g} s) needs at least {slowest:.3g} deg/s", "rate_dps")
+
+
 def fly_script(rate_dps: float = 3.5, rpm_pct: float = 95.0, theta_deg: float = 6.0,
                nozzle0_deg: float | None = None, every_kts: float = 10.0, also_at_kts=(), progress=None,
                root: Path | str | None = None, dataset: str = "independent", pitch_control: str = "hold",
@@ -425,20 +477,7 @@ def fly_accelerating(out_dir: Path | None = None, rate_dps: float = 3.5, rpm_pct
     root = jsbsim_root() if root is None else Path(root)
     if pitch_control not in PITCH_CONTROLS:
         raise InputError(f"pitch control must be one of {', '.join(PITCH_CONTROLS)}, got {pitch_control!r}")
-    if not rate_dps > 0:
-        raise InputError(f"nozzle rate must be positive, got {rate_dps:g} deg/s")
-    lo, hi = nozzle_range_deg(root)
-    if nozzle0_deg is not None and not lo <= nozzle0_deg <= hi:
-        raise InputError(f"start nozzle angle {nozzle0_deg:g} deg is outside the actuator's {lo:g} to {hi:g} deg")
-    start = hover_nozzle_deg(theta_deg, root=root) if nozzle0_deg is None else nozzle0_deg
-    if start <= lo:
-        raise InputError(f"start nozzle angle {start:g} deg: the nozzles are already aft, nothing to retract")
-    if rate_dps > MAXIMUM_RATE_DPS:
-        raise InputError(f"nozzle rate {rate_dps:g} deg/s is above {MAXIMUM_RATE_DPS:g} deg/s")
-    slowest = minimum_rate_dps(theta_deg, nozzle0_deg, root)
-    if rate_dps < slowest:
-        raise InputError(f"nozzle rate {rate_dps:g} deg/s is too slow: from {start:g} deg the script "
-                         f"(end time {script_end_s():g} s) needs at least {slowest:.3g} deg/s")
+    check_transition(rate_dps, nozzle0_deg, theta_deg, root)
     rows, states = fly_script(rate_dps=rate_dps, rpm_pct=rpm_pct, theta_deg=theta_deg, nozzle0_deg=nozzle0_deg,
                               every_kts=every_kts, also_at_kts=also_at_kts, progress=progress, root=root,
                               dataset=dataset, pitch_control=pitch_control, out_dir=out_dir)
