@@ -53,6 +53,8 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from .errors import InputError
+
 __all__ = ["DERIVATIVES", "UNITS", "NONDIMENSIONAL", "Derivatives", "moment_about", "CONTROLS", "CONTROL_STEPS", "ControlDerivatives",
            "difference_stencil", "state_derivative"]
 
@@ -595,7 +597,7 @@ class ControlDerivatives:
         """
         unknown = set(inputs) - set(CONTROLS)
         if unknown:
-            raise ValueError(f"unknown control inputs {sorted(unknown)}; known: {list(CONTROLS)}")
+            raise InputError(f"unknown control inputs {sorted(unknown)}; known: {list(CONTROLS)}")
         J = np.asarray(J, dtype=float)
         return cls(X=dict(zip(inputs, J[0] / mass_slug)), Z=dict(zip(inputs, J[1] / mass_slug)),
                    M=dict(zip(inputs, J[2] / Iyy_slug_ft2)))

@@ -60,3 +60,29 @@ def test_no_assertion_error_in_library_code():
     AssertionError (which ``python -O`` would also strip were it an ``assert``)."""
     hits = [f"{p.relative_to(PACKAGE)}" for p in PACKAGE.rglob("*.py") if "AssertionError" in p.read_text()]
     assert not hits, hits
+
+
+def test_user_errors_are_input_errors_and_the_rest_is_named():
+    """Issue 28, item 5: 27 plain ``raise ValueError`` remained against errors.py's promise that
+    every error a user can cause is an InputError. What remains raises on a broken invariant of
+    the package's own data or code, not on a user's input; each is named here, with why."""
+    import re
+
+    from conftest import REPO_ROOT
+    invariants = {
+        "stability.py": "Zwdot = 1 and unpaired complex roots: the quartic's own algebra",
+        "model/datasets.py": "a script that does not name the P1127 aircraft once: the package's script",
+        "report/csvfile.py": "a column without a unit: the package's CSV contract",
+        "identification/dataset.py": "the independent aircraft file's patterns: the package's XML",
+        "datcom/rates.py": "an unknown internal term name",
+        "datcom/charts.py": "a digitized chart whose values do not fit its grids",
+        "cli/__init__.py": "a tool asking for a form outside the registry",
+        "handling/criteria.py": "a longitudinal model without four roots",
+    }
+    found = set()
+    for path in (REPO_ROOT / "pyanalysis").rglob("*.py"):
+        if "jsbsim_root" in path.parts:
+            continue
+        if re.search(r"raise ValueError\b", path.read_text()):
+            found.add(str(path.relative_to(REPO_ROOT / "pyanalysis")))
+    assert found == set(invariants), found ^ set(invariants)

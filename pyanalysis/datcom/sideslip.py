@@ -14,6 +14,7 @@ import math
 
 from . import charts as ch
 from .geometry import REFERENCE_STATIONS, Geometry
+from ..errors import InputError
 
 __all__ = ["beta_factor", "body_kn", "body_krl", "cnbeta_body", "cybeta_body", "interference_ki", "cybeta_wing",
            "clbeta_per_cl", "clbeta_zero_lift", "cnbeta_wing_per_cl2", "PER_DEG"]
@@ -31,7 +32,7 @@ def beta_factor(mach: float) -> float:
         Mach number (subsonic).
     """
     if not 0.0 <= mach < 1.0:
-        raise ValueError(f"Mach {mach} is outside Datcom's subsonic methods (0 <= M < 1)")
+        raise InputError(f"Mach {mach} is outside Datcom's subsonic methods (0 <= M < 1)")
     return math.sqrt(1.0 - mach * mach)
 
 

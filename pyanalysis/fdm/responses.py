@@ -124,7 +124,7 @@ def step_response(fdm, state: FlightState, input_name: str, amplitude: float,
         stepped flight minus the unstepped one.
     """
     if input_name not in CONTROLS:
-        raise ValueError(f"unknown input {input_name!r}; known: {list(CONTROLS)}")
+        raise InputError(f"unknown input {input_name!r}; known: {list(CONTROLS)}")
     prop, to_property = INPUT_PROPERTIES[input_name]
     return property_step_response(fdm, state, prop, to_property(getattr(state, input_name) + amplitude), duration_s)
 
@@ -151,7 +151,7 @@ def property_step_response(fdm, state: FlightState, prop: str, value: float, dur
         As :func:`step_response`.
     """
     if duration_s <= 0:
-        raise ValueError(f"duration must be positive, got {duration_s:g} s")
+        raise InputError(f"duration must be positive, got {duration_s:g} s")
     t, base, _ = _fly(fdm, state, None, None, duration_s)
     _, stepped, _ = _fly(fdm, state, prop, lambda k: value, duration_s)
     apply_state(fdm, state)

@@ -31,6 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import ModelError
+
 __all__ = ["ROLL_POLES", "YAW_POLES", "NV_TARGET", "INTEGRATOR_DECADE", "HEADING_HOLD_KTS", "BANK_AUTHORITY_DEG",
            "YAW_RATE_AUTHORITY_DPS", "POWER_FLOOR", "GRID_V_KTS", "GRID_NOZZLE_DEG", "LateralSchedule", "axis_gains", "design",
            "write_xml", "LATERAL_SAS_XML", "GAIN_PROPERTIES", "gains_at", "closed_loop_matrix"]
@@ -138,7 +140,7 @@ def axis_gains(ld, B: np.ndarray, theta0_rad: float, V_kts: float, floor: tuple 
     wy, zy = YAW_POLES
     Lda, Ndr = B[1, 0], B[2, 1]
     if Lda < 0 or Ndr > 0:
-        raise ValueError(f"control powers of the wrong sign at {V_kts:.0f} kt: L'_da {Lda:.4g}, N'_dr {Ndr:.4g}")
+        raise ModelError(f"control powers of the wrong sign at {V_kts:.0f} kt: L'_da {Lda:.4g}, N'_dr {Ndr:.4g}")
     if floor is not None:
         Lda, Ndr = max(Lda, floor[0]), min(Ndr, floor[1])
     Kphi = wr * wr / Lda

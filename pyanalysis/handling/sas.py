@@ -349,7 +349,7 @@ def design(transition, fdm, d) -> GainSchedule:
     for i, p in enumerate(points):
         got = design_point([models[i]] + models[max(i - 1, 0):i] + models[i + 1:i + 2], Kq_ref, Kt_ref)
         if got is None:
-            raise ValueError(f"no SAS gains meet the short-period margins at {p.V_kts:.0f} kt")
+            raise ModelError(f"no SAS gains meet the short-period margins at {p.V_kts:.0f} kt")
         Kq, Kt, eig, met = got
         # The chosen loop closed by python-control, as a user would: its poles are the grid's.
         cl = closed_loop_model(systems[i], Kq, Kt, *models[i][2:])

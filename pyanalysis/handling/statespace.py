@@ -19,6 +19,7 @@ import numpy as np
 from ..derivatives import ControlDerivatives, Derivatives
 from ..stability import state_matrix
 from ..units import G_FPS2
+from ..errors import InputError
 
 __all__ = ["STATES", "STATE_UNITS", "input_matrix", "longitudinal_model", "model_at", "LATERAL_STATES",
            "LATERAL_STATE_UNITS", "lateral_model_at"]
@@ -103,7 +104,7 @@ def model_at(point, source: str = "jsbsim", g: float = G_FPS2):
     control.StateSpace
     """
     if source not in point.controls:
-        raise ValueError(f"no control derivatives of source {source!r} at point {point.point_id}; "
+        raise InputError(f"no control derivatives of source {source!r} at point {point.point_id}; "
                          f"have {sorted(point.controls)}")
     s = point.state
     return longitudinal_model(point.derivs[(source, "body_cg")], point.controls[source], s.u_fps, s.w_fps,
@@ -141,7 +142,7 @@ def lateral_model_at(point, g: float | None = None):
     from ..fdm.lateral import LATERAL_CONTROLS, lateral_matrix
 
     if "jsbsim" not in point.lateral or "jsbsim" not in point.lateral_controls:
-        raise ValueError(f"point {point.point_id} has no lateral linearization")
+        raise InputError(f"point {point.point_id} has no lateral linearization")
     ld, _ = point.lateral["jsbsim"]
     s = point.state
     g = point.gravity_fps2 if g is None else g

@@ -24,6 +24,7 @@ from ..thesis.forms import check_form
 from ..thesis.transitions import accelerating
 from .parameters import PARAMETERS, apply, from_unit, independent_values, to_unit
 from .targets import TARGETS, evaluate_targets
+from ..errors import InputError
 
 __all__ = ["MISSING_PENALTY", "Problem", "FitResult", "fit", "refine", "identifiability", "cost_slices", "cost_profiles",
            "bound_conflicts", "opposing_targets"]
@@ -65,7 +66,7 @@ class Problem:
         names = [p.name for p in PARAMETERS]
         unknown = [n for n in self.free if n not in names]
         if unknown:
-            raise ValueError(f"unknown parameters {unknown}; choose from {names}")
+            raise InputError(f"unknown parameters {unknown}; choose from {names}")
         check_form(self.form)
         self.free = tuple(self.free)
         self._index = [names.index(n) for n in self.free]

@@ -48,6 +48,7 @@ from typing import Callable
 import numpy as np
 
 from ..thesis.transitions import isa_speed_of_sound_fps
+from ..errors import InputError
 
 __all__ = ["Target", "TARGETS", "END_READINGS", "end_point", "evaluate_targets"]
 
@@ -103,7 +104,7 @@ def end_point(points, end: str = "fortran"):
         0.1 rad before its decrement takes it below), or the nozzles at 0 deg.
     """
     if end not in END_READINGS:
-        raise ValueError(f"end must be one of {END_READINGS}, got {end!r}")
+        raise InputError(f"end must be one of {END_READINGS}, got {end!r}")
     if end == "nozzles_zero":
         return points[-1]
     stop = math.degrees(FORTRAN_STOP_RAD)

@@ -25,6 +25,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .csvfile import write_csv
+from ..errors import InputError
 
 if TYPE_CHECKING:  # pandas is imported where a table is made
     import pandas as pd
@@ -108,12 +109,12 @@ def frequency_table(transfers, omega) -> "pd.DataFrame":
 
     omega = np.asarray(omega, dtype=float)
     if omega.ndim != 1 or not len(omega) or np.any(omega <= 0) or np.any(np.diff(omega) <= 0):
-        raise ValueError("frequencies must be positive and increasing")
+        raise InputError("frequencies must be positive and increasing")
     frames = []
     for tr in transfers:
         sys = tr["system"]
         if sys.ninputs != 1 or sys.noutputs != 1:
-            raise ValueError(f"{tr['output']}/{tr['input']}: not a single-input, single-output system")
+            raise InputError(f"{tr['output']}/{tr['input']}: not a single-input, single-output system")
         g = np.asarray(control.frequency_response(sys, omega).complex, dtype=complex).reshape(-1)
         phase = np.unwrap(np.angle(g))  # from the principal value at the first frequency
         with np.errstate(divide="ignore"):

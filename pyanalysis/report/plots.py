@@ -58,6 +58,7 @@ from matplotlib.ticker import FixedLocator, MaxNLocator  # noqa: E402
 from matplotlib.transforms import ScaledTranslation  # noqa: E402
 
 from ..derivatives import DERIVATIVES, UNITS  # noqa: E402
+from ..errors import InputError
 
 __all__ = [
     "STYLE",
@@ -232,7 +233,7 @@ def _styled(func):
 
 def _check_transition(transition: str) -> str:
     if transition not in TRANSITIONS:
-        raise ValueError(f"transition must be one of {', '.join(map(repr, TRANSITIONS))}, got {transition!r}")
+        raise InputError(f"transition must be one of {', '.join(map(repr, TRANSITIONS))}, got {transition!r}")
     return transition
 
 
@@ -329,7 +330,7 @@ def _require(df: pd.DataFrame, columns: Iterable[str], what: str) -> None:
         raise TypeError(f"{what}: expected a pandas DataFrame, got {type(df).__name__}")
     missing = [c for c in columns if c not in df.columns]
     if missing:
-        raise ValueError(f"{what}: missing required column(s) {', '.join(repr(c) for c in missing)}; "
+        raise InputError(f"{what}: missing required column(s) {', '.join(repr(c) for c in missing)}; "
                          f"has {list(df.columns)}")
 
 
@@ -977,7 +978,7 @@ def _time_history_figure(timeseries: pd.DataFrame, units: dict, title: str):
     _require(timeseries, ("t_s",), "timeseries")
     panels = [p for p in TIME_HISTORY_PANELS if any(c in timeseries.columns for c in p[0])]
     if not panels:
-        raise ValueError(f"timeseries has none of the columns of a time history "
+        raise InputError(f"timeseries has none of the columns of a time history "
                          f"({', '.join(c for cols, _, _ in TIME_HISTORY_PANELS for c in cols)})")
     t = _numeric(timeseries["t_s"])
     ncols = 3

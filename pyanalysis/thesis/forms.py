@@ -41,6 +41,7 @@ from ..derivatives import Derivatives, moment_about
 from ..model import AircraftData
 from ..units import IN_PER_FT
 from .forces import ForceModel
+from ..errors import InputError
 
 __all__ = ["FORMS", "ERRATA", "Erratum", "check_form", "section_iv_derivatives", "quartic_theta0"]
 
@@ -100,7 +101,7 @@ def check_form(form: str) -> str:
     form : str
     """
     if form not in FORMS:
-        raise ValueError(f"unknown closed-form form {form!r}: choose from {', '.join(FORMS)}")
+        raise InputError(f"unknown closed-form form {form!r}: choose from {', '.join(FORMS)}")
     return form
 
 
@@ -109,7 +110,7 @@ def _choices(form: str, exact) -> dict:
     exact = tuple(exact)
     unknown = [e for e in exact if e not in _IDS]
     if unknown:
-        raise ValueError(f"unknown errata {unknown}: choose from {', '.join(_IDS)}")
+        raise InputError(f"unknown errata {unknown}: choose from {', '.join(_IDS)}")
     return {e: ("derived" if (form == "derived" or e in exact) else form) for e in _IDS}
 
 
