@@ -42,14 +42,12 @@ from pyanalysis.fdm.fglinearization import (
     REFERENCE_NOZZLE_DEG,
     chain_term,
     jsbsim_longitudinal_A,
-    level_trim,
-    trim_residuals,
     va_to_body_jacobian,
 )
 from pyanalysis.fdm.lateral import lateral_derivatives, lateral_modes
 from pyanalysis.model import FlightState, apply_state, load_fdm
 from pyanalysis.errors import TrimError
-from pyanalysis.fdm.trim import control_limits
+from pyanalysis.fdm.trim import control_limits, level_trim, trim_residuals
 
 
 SPEEDS = (100.0, 150.0, 200.0)

@@ -15,8 +15,9 @@ import pytest
 from scipy.linalg import expm
 
 from pyanalysis.derivatives import CONTROLS
-from pyanalysis.fdm.fglinearization import REFERENCE_NOZZLE_DEG, jsbsim_longitudinal_A, level_trim
+from pyanalysis.fdm.fglinearization import REFERENCE_NOZZLE_DEG, jsbsim_longitudinal_A
 from pyanalysis.fdm.linearize import control_derivatives, linearize
+from pyanalysis.fdm.trim import level_trim
 from pyanalysis.model import FlightState, aircraft_data, apply_state, load_fdm
 from pyanalysis.stability import state_matrix
 from pyanalysis.units import IN_PER_FT

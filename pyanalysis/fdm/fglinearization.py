@@ -71,9 +71,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError, ModelError, TrimError
-from ..model import FlightState, apply_state, load_fdm, root_of
-from .trim import RESIDUAL_UNITS, RESIDUALS, control_limits
+from ..errors import InputError, ModelError
+from ..model import FlightState, apply_state, load_fdm
+from .trim import RESIDUALS
+from .trim import level_trim, trim_residuals  # noqa: F401  (moved to fdm.trim; old imports keep working)
 
 __all__ = [
     "CrossCheck",
@@ -85,8 +86,6 @@ __all__ = [
     "ALPHADOT_IC",
     "LinearizationInfo",
     "chain_term",
-    "trim_residuals",
-    "level_trim",
     "va_to_body_jacobian",
     "jsbsim_longitudinal_A",
 ]
@@ -110,9 +109,6 @@ BODY_STATES = ("u", "w", "q", "theta")
 JSBSIM_UNITS = {"Vt": "ft/s", "Alpha": "rad", "Theta": "rad", "Q": "rad/s", "Alt": "ft"}
 """Units FGLinearization reports (``x_units``) for the states used here."""
 
-FLYING = "aero/airfoils-flying"
-"""1 where alpha is in the linear lift range, 0 where the airfoils are stalled."""
-
 ALPHADOT_IC = "aero/alphadot-ic-rad_sec"
 """The alphadot the downwash-lag term reads at sim time 0 (aircraft/P1127/P1127.xml)."""
 
@@ -128,119 +124,6 @@ _WATCH = (
     "forces/fbx-total-lbs", "forces/fbz-total-lbs", "moments/m-total-lbsft",
     *RESIDUALS,
 )
-
-# ---------------------------------------------------------------------------
-# An FDM FGLinearization can work on
-# ---------------------------------------------------------------------------
-
-# ---------------------------------------------------------------------------
-# Level-flight trim
-# ---------------------------------------------------------------------------
-
-def trim_residuals(fdm, state: FlightState) -> np.ndarray:
-    """JSBSim's accelerations at ``state``: udot, wdot [ft/s^2], qdot [rad/s^2].
-
-    The state is applied (:func:`pyanalysis.model.apply_state`) and the FDM is
-    left there.
-
-    Parameters
-    ----------
-    fdm : jsbsim.FGFDMExec
-    state : FlightState
-    """
-    apply_state(fdm, state)
-    return np.array([fdm[name] for name in RESIDUALS])
-
-
-def _level_state(V_kts, x, nozzle_deg, h_ft, flaps):
-    alpha_deg, rpm_pct, stick_in = (float(v) for v in x)
-    return FlightState.from_airspeed(V_kts, alpha_deg, theta_deg=alpha_deg, h_ft=h_ft, nozzle_deg=nozzle_deg,
-                                     rpm_pct=rpm_pct, stick_in=stick_in, flaps=flaps)
-
-
-_STARTS = [(a, n, s) for a in (6.0, 2.0, 10.0) for n in (70.0, 90.0, 55.0) for s in (-4.0, 0.0)]
-
-
-def level_trim(fdm, V_kts: float, nozzle_deg: float = 0.0, h_ft: float = 500.0, *, flaps: float = 1.0,
-               tol: float = 1e-6, require_flying: bool = True) -> FlightState:
-    """Trim the P.1127 in level flight (gamma = 0) at ``V_kts``.
-
-    Solves ``udot = wdot = qdot = 0`` (JSBSim's own accelerations) for
-    (alpha [deg], rpm_pct [%], stick_in [in]) with ``theta = alpha``, at fixed
-    nozzle angle, flaps and altitude, by ``scipy.optimize.root`` (hybr) from a
-    few starting points; the first solution that satisfies every check is
-    returned.
-
-    Parameters
-    ----------
-    fdm : jsbsim.FGFDMExec
-        A loaded P.1127 (:func:`pyanalysis.model.load_fdm`).
-    V_kts : float
-        True airspeed [kt] (no wind).
-    nozzle_deg : float
-        Nozzle angle delta_j [deg], held.
-    h_ft : float
-        Altitude above sea level [ft].
-    flaps : float
-        0 flaps up, 1 flaps 50 deg.
-    tol : float
-        Largest accepted |residual| [ft/s^2 or rad/s^2], evaluated afresh on the
-        returned state.
-    require_flying : bool
-        Accept only trims with the airfoils in their linear lift range
-        (``aero/airfoils-flying`` = 1). Without it the solver also finds
-        "trims" with the wing stalled (no lift, Appendix B) hanging on the
-        thrust at 40-80 deg angle of attack: not wing-borne flight.
-
-    Returns
-    -------
-    FlightState
-        The trimmed state; ``theta_deg`` = alpha, ``q_rad_sec`` = 0. The FDM is
-        left at it.
-
-    Raises
-    ------
-    pyanalysis.errors.TrimError
-        If no start gives residuals below ``tol`` with rpm within 50-100 %,
-        stick within its travel (trim.control_limits()) and, if required, the
-        airfoils flying. The message gives the best attempt's residuals and
-        the checks it failed.
-    """
-    limits = control_limits(root_of(fdm))
-    checks = {"rpm_pct": limits["rpm_pct"], "stick_in": limits["stick_in"]}
-
-    def f(x):
-        return trim_residuals(fdm, _level_state(V_kts, x, nozzle_deg, h_ft, flaps))
-
-    from scipy.optimize import root  # imported here: scipy.optimize costs 0.3 s at import
-
-    best = None
-    for x0 in _STARTS:
-        sol = root(f, np.array(x0), method="hybr", options={"xtol": 1e-12})
-        if not np.all(np.isfinite(sol.x)):
-            continue
-        state = _level_state(V_kts, sol.x, nozzle_deg, h_ft, flaps)
-        trim_residuals(fdm, state)          # evaluate twice: the result must not
-        r = trim_residuals(fdm, state)      # depend on the state evaluated before
-        failed = [f"{name} = {getattr(state, name):.4g} outside {lo:g}..{hi:g}"
-                  for name, (lo, hi) in checks.items() if not lo <= getattr(state, name) <= hi]
-        if require_flying and fdm[FLYING] != 1.0:
-            failed.append(f"airfoils stalled at alpha = {sol.x[0]:.3g} deg")
-        rmax = float(np.max(np.abs(r)))
-        if rmax > tol:
-            failed.append(f"max |residual| {rmax:.3g} > {tol:g}")
-        if not failed:
-            return state
-        if best is None or (len(failed), rmax) < (len(best[2]), best[1]):
-            best = (state, rmax, failed, r)
-    if best is None:
-        raise TrimError(f"level trim at {V_kts:g} kt, nozzle {nozzle_deg:g} deg: the solver diverged from every start")
-    state, _, failed, r = best
-    res = ", ".join(f"{n.split('/')[-1]} = {v:.3g} {u}" for n, v, u in zip(RESIDUALS, r, RESIDUAL_UNITS))
-    raise TrimError(f"no level trim at {V_kts:g} kt, nozzle {nozzle_deg:g} deg, flaps {flaps:g}: best attempt "
-                    f"alpha = {state.alpha_rad * 180 / np.pi:.4g} deg, rpm = {state.rpm_pct:.4g} %, "
-                    f"stick = {state.stick_in:.4g} in: {res}; {'; '.join(failed)}")
-
 
 # ---------------------------------------------------------------------------
 # FGLinearization's longitudinal block in body axes
@@ -461,7 +344,7 @@ def jsbsim_longitudinal_A(fdm, state: FlightState | None = None, *, downwash_lag
         A loaded P.1127 (:func:`pyanalysis.model.load_fdm`); it must have a JSBSim
         engine 0, as the P.1127's placeholder is, or FGLinearization crashes.
     state : FlightState, optional
-        The state to linearize at, normally a :func:`level_trim`; applied
+        The state to linearize at, normally a :func:`pyanalysis.fdm.trim.level_trim`; applied
         before and re-applied after. Without it the FDM is linearized where it
         stands (sim time should be 0, as after ``apply_state``: at a later time
         the downwash-lag term reads JSBSim's alphadot of the previous step).
