@@ -34,6 +34,8 @@ from .units import G_FPS2
 __all__ = [
     "state_matrix",
     "mode_shapes",
+    "MODE_SHAPE_STATES",
+    "mode_shape_ratios",
     "quartic",
     "roots",
     "Mode",
@@ -362,4 +364,39 @@ def mode_shapes(d: Derivatives, u0: float, w0: float, theta0_rad: float, g: floa
         if s_.imag < 0 or abs(v[3]) == 0.0:
             continue
         out.append((s_, v / v[3], min(named, key=lambda m: abs(complex(m.re, m.im) - s_))))
+    return out
+
+
+MODE_SHAPE_STATES = ("u", "w", "q")
+"""The states :func:`mode_shape_ratios` gives against theta, in its order."""
+
+
+def mode_shape_ratios(d: Derivatives, u0: float, w0: float, theta0_rad: float, g: float = G_FPS2) -> list[dict]:
+    """Each longitudinal mode's shape as magnitudes and phases against theta: :func:`mode_shapes`
+    with each eigenvector entry (u, w, q per rad of theta) as ``|v|`` and ``arg v``.
+
+    Parameters
+    ----------
+    d : Derivatives
+        Body axes about the CG.
+    u0, w0 : float
+        Trim velocities [ft/s].
+    theta0_rad : float
+        Trim attitude [rad].
+    g : float
+        Gravity [ft/s^2].
+
+    Returns
+    -------
+    list of dict
+        One per mode, as :func:`mode_shapes` orders them: ``re`` [1/s], ``im`` [rad/s] (of the
+        root with im >= 0; 0 for a real mode), ``mode_name`` (the :class:`Mode`'s label), and for
+        each of u, w, q ``<state>_per_theta`` (u, w [ft/s per rad], q [rad/s per rad] = ``|s|``)
+        and ``<state>_phase_deg`` [deg] relative to theta (q's is ``arg s``).
+    """
+    out = []
+    for s_, v, m in mode_shapes(d, u0, w0, theta0_rad, g):
+        out.append({"re": s_.real, "im": s_.imag if m.im else 0.0, "mode_name": m.label,
+                    **{f"{n}_per_theta": abs(v[i]) for i, n in enumerate(MODE_SHAPE_STATES)},
+                    **{f"{n}_phase_deg": np.degrees(np.angle(v[i])) for i, n in enumerate(MODE_SHAPE_STATES)}})
     return out

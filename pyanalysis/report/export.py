@@ -20,7 +20,7 @@ import numpy as np
 import pandas as pd
 
 from ..derivatives import CONTROLS, DERIVATIVES, NONDIMENSIONAL, UNITS as DERIVATIVE_UNITS
-from ..stability import modes
+from ..stability import mode_shape_ratios, modes
 from ..thesis.table1 import load_table1
 from .csvfile import ROUND_OFF, ROUND_OFF_ABS, check_writable, units_for, write_csv  # noqa: F401 (the contract's)
 
@@ -202,27 +202,19 @@ theta), scaled to theta = 1 rad at phase 0."""
 
 
 def mode_shape_table(points) -> pd.DataFrame:
-    """mode_shapes.csv rows: :func:`pyanalysis.stability.mode_shapes` (each longitudinal mode's
-    eigenvector of the Section V state matrix, whose roots roots.csv lists, scaled to theta =
-    1 rad) for every source with body-axis derivatives about the CG.
+    """mode_shapes.csv rows: :func:`pyanalysis.stability.mode_shape_ratios` (each longitudinal
+    mode's eigenvector of the Section V state matrix, whose roots roots.csv lists, scaled to
+    theta = 1 rad, as magnitudes and phases) for every source with body-axis derivatives about
+    the CG.
 
     Parameters
     ----------
     points : sequence
         Points of a transition (FDM, or the thesis's with ``state``).
     """
-    from ..stability import mode_shapes
-    rows = []
-    for p in points:
-        th0 = np.radians(p.state.theta_deg)
-        for (source, frame), dv in p.derivs.items():
-            if frame != "body_cg":
-                continue
-            for s_, v, m in mode_shapes(dv, p.state.u_fps, p.state.w_fps, th0):
-                rows.append({"point": p.point_id, "V_kts": p.V_kts, "source": source, "re": s_.real,
-                             "im": s_.imag if m.im else 0.0, "mode_name": m.label,
-                             **{f"{n}_per_theta": abs(v[i]) for i, n in enumerate(("u", "w", "q"))},
-                             **{f"{n}_phase_deg": np.degrees(np.angle(v[i])) for i, n in enumerate(("u", "w", "q"))}})
+    rows = [{"point": p.point_id, "V_kts": p.V_kts, "source": source, **shape}
+            for p in points for (source, frame), dv in p.derivs.items() if frame == "body_cg"
+            for shape in mode_shape_ratios(dv, p.state.u_fps, p.state.w_fps, np.radians(p.state.theta_deg))]
     cols = list(MODE_SHAPE_UNITS)
     return pd.DataFrame(rows, columns=cols)[cols]
 
