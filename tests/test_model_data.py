@@ -29,7 +29,7 @@ import pytest
 from conftest import REPO_ROOT
 from pyanalysis.errors import ModelFileError
 from pyanalysis.model import jsbsim_root
-from pyanalysis.model.data import (AircraftData, aircraft_data, neutral_stick_in, nozzles_from_hover_balance,
+from pyanalysis.model.data import (AircraftData, neutral_stick_in, nozzles_from_hover_balance,
                                    with_pitch_radius_of_gyration)
 
 REL = 2e-4  # the module docstring's argument

@@ -16,7 +16,6 @@ is far below any unit or sign error. Arithmetic on typed definitions: 1e-12.
 """
 
 import math
-import types
 
 import numpy as np
 import pytest

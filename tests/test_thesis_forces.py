@@ -24,9 +24,10 @@ flight: the flow's earth-vertical speed w_z = 0, or V = 0).
 
 Tolerance: the XML holds the thesis's numbers as typed, except the tail area it derives
 (S_T 43.83 ft^2 for the planform's 43.829, 0.002 %); REL = 1e-4 of the sum of the magnitudes
-of the terms compared is five times that rounding and far below any term's share (the smallest
-term checked is 3 % of its sum). Analytic identities (a cross product, a segment's slope) are
-held to round-off.
+of the terms compared is five times that rounding and under any single term's share: the
+smallest, the tail's z_T moment in the level-flight M (E3's term), is 0.22 % of its sum, twenty
+times REL, so a term dropped or a sign flipped fails. Analytic identities (a cross product, a
+segment's slope) are held to round-off.
 """
 
 import math
