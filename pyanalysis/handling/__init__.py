@@ -5,5 +5,8 @@
 * :mod:`.criteria`: the V/STOL and conventional flying-qualities requirements
   (MIL-F-83300, MIL-F-8785C), clause by clause, and the level of a set of roots.
 * :mod:`.sas`: the pitch stability augmentation: its design on the linear models
-  along the transition and the gain schedule written into ``systems/P1127-sas.xml``.
+  along the transition, the gain schedule for ``systems/P1127-sas.xml``.
+* :mod:`.lateral_sas`: the roll and yaw stability augmentation designed on the lateral
+  models, the schedule for ``systems/P1127-lateral-sas.xml``.
+* :mod:`.sas_xml`: both schedules written as JSBSim systems (the one writer of their tables).
 """
