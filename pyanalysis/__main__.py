@@ -35,7 +35,7 @@ def main(argv=None) -> int:
 
     ap = OneLineParser(prog="python -m pyanalysis", description="Facts about the installed P.1127 package.")
     ap.add_argument("--version", action="version", version=__version__)
-    sub = ap.add_subparsers(dest="command", required=True, parser_class=argparse.ArgumentParser)
+    sub = ap.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
     sub.add_parser("root", help="print the JSBSim root directory of the model (for jsbsim --root)")
     sub.add_parser("version", help="print the package version")
     dk = sub.add_parser("datcom-deck", help="write the Digital Datcom input deck of the model, from its XML")

@@ -83,10 +83,6 @@ def test_the_process_exit_code_of_a_bad_argument_is_2():
     assert code == 2 and len(err) == 1 and "invalid choice" in err[0] and out == "", err
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="BUG: the subcommands' parsers are plain argparse.ArgumentParser "
-                   "(parser_class=argparse.ArgumentParser in __main__.py), so a bad argument of a subcommand "
-                   "prints the usage (two or three lines) before the error, against pyanalysis.cli's "
-                   "'one line, never a usage dump'")
 @pytest.mark.parametrize("args", [("datcom-deck",), ("datcom-deck", "--out", "x.dat", "--dataset", "guessed")],
                          ids=["deck without --out", "deck of an unknown data set"])
 def test_a_subcommands_bad_argument_is_one_line_too(args, tmp_path, monkeypatch, capsys):

@@ -144,10 +144,6 @@ def test_the_stored_fits_are_finite_numbers(fit):
         assert all(math.isfinite(v) for v in nums)
 
 
-@pytest.mark.xfail(strict=True, raises=FileNotFoundError,
-                   reason="BUG: load_fit of a data set that has no stored fit raises FileNotFoundError naming a "
-                          "package-internal path, not the InputError naming the reconstructions that "
-                          "pyanalysis.errors promises for every bad argument")
 @pytest.mark.parametrize("dataset", ["independent", "guessed"])
 def test_a_data_set_without_a_fit_is_an_input_error(dataset):
     """load_fit of the independent data set (never fitted) or an unknown name: an InputError (a

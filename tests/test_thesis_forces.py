@@ -321,10 +321,6 @@ def test_an_unknown_table_is_an_input_error():
         table_slope("aero/no-such-table", 0.0)
 
 
-@pytest.mark.xfail(strict=True, raises=StopIteration,
-                   reason="BUG: ForceModel.component(name) of a name it does not hold lets StopIteration "
-                          "escape (next() over a generator without a default), not a KeyError or InputError "
-                          "naming the components")
 def test_an_unknown_component_is_a_clear_error(data):
     """ForceModel.component of a name that is not one of its components: a KeyError/InputError
     naming it, as every other lookup of the package does."""

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..derivatives import moment_about
+from ..errors import InputError
 from ..model import AircraftData, FlightState, rpm_range_pct, xml_table
 from ..units import IN_PER_FT
 
@@ -152,7 +153,10 @@ class ForceModel:
         name : str
             E.g. ``"tail"``, ``"wing-body"``, ``"intake"``.
         """
-        return next(c for c in self.components if c.name == name)
+        for c in self.components:
+            if c.name == name:
+                return c
+        raise InputError(f"no component {name!r}: the components are {', '.join(c.name for c in self.components)}")
 
 
 def evaluate(state: FlightState, d: AircraftData, rho: float, alphadot: float = 0.0,
