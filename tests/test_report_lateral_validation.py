@@ -84,7 +84,7 @@ def test_the_numbers_worked_from_the_results():
     """The worst low-speed root as a time to double, ln 2/0.2619 = 2.6 s at 20 kt; the count of
     unstable points (4 of 28) and the fastest of them (150 kt); the 200 kt pair's period 2 pi/1.739
     = 3.6 s; N_v at 200 kt split as given, the intake and the wing the rest, 0.00584 - 0.02116 +
-    0.01112 = -0.00419 1/(ft s); the hover runs' numbers to 0.1."""
+    0.01112 = -0.0042 1/(ft s); the hover runs' numbers to 0.1."""
     text = lateral_section(_results())
     assert f"time to\ndouble {math.log(2) / 0.2619:.1f} s, at 20 kt" in text
     assert "unstable at 4 of the accelerating transition's\n28 points, every one below 150 kt" in text
