@@ -289,3 +289,18 @@ def test_real_root_tolerance_and_pairing():
     with pytest.raises(ValueError):
         modes([-0.5 + 1j])
     assert modes([0.0])[0] == Mode(0.0, 0.0, None, None, None, None, 0.0, "neutral real")
+
+
+def test_mode_shape_ratios_rebuild_eigenvectors_of_the_state_matrix():
+    """mode_shape_ratios: each mode's |v| and arg v against theta rebuild a vector with
+    A v = s v, and q / theta = s (theta_dot = q), for the conventional aircraft's two pairs."""
+    from pyanalysis.stability import mode_shape_ratios
+    d, fc = CONVENTIONAL
+    A = state_matrix(d, fc["u0"], fc["w0"], fc["theta0_rad"])
+    shapes = mode_shape_ratios(d, fc["u0"], fc["w0"], fc["theta0_rad"])
+    assert {m["mode_name"] for m in shapes} == {"short period", "phugoid"}
+    for m in shapes:
+        s = complex(m["re"], m["im"])
+        assert m["q_per_theta"] == pytest.approx(abs(s), rel=1e-9)
+        v = np.array([m[f"{n}_per_theta"] * np.exp(1j * np.radians(m[f"{n}_phase_deg"])) for n in "uwq"] + [1.0])
+        assert np.allclose(A @ v, s * v, rtol=1e-9, atol=1e-9 * np.abs(v).max())

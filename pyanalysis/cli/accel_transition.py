@@ -193,7 +193,7 @@ def _write_flight(args, out, tr, ds: str) -> None:
     from ..model import aircraft_data, load_fdm
     from ..report.export import (CONTROL_UNITS, MODE_SHAPE_UNITS, NONDIMENSIONAL_UNITS, control_table,
                                  mode_shape_table, nondimensional_table, write_csv)
-    from ..report.lateral import lateral_root_table, lateral_roots_figure, write_lateral
+    from ..report.lateral import lateral_root_table, write_lateral
 
     write_csv(tr.timeseries, out / "timeseries.csv", TIMESERIES_UNITS, f"{ds} accelerating transition in JSBSim")
     write_csv(control_table(tr.points), out / "control_derivatives.csv", CONTROL_UNITS,
@@ -207,6 +207,7 @@ def _write_flight(args, out, tr, ds: str) -> None:
     from ..report.linear_models import write_linear_models
     write_linear_models(tr.points, out, f"{ds} accelerating transition")
     if args.figures:  # the figures that need no derivative table: about half the drawing
+        from ..report.lateral_figures import lateral_roots_figure
         from ..report.plots import performance_figures, time_history_figure
         lateral_roots_figure(lateral_root_table(tr.points), out / "figures" / "lateral_roots.png",
                              f"{ds}: lateral roots along the accelerating transition (JSBSim)")

@@ -92,11 +92,12 @@ def main(argv=None) -> int:
                   out / "derivatives_nondimensional.csv", NONDIMENSIONAL_UNITS,
                   f"P.1127 ({args.dataset} data set) nonaccelerating transition: the derivatives as coefficient derivatives")
         write_csv(root_table(tr.points, lateral=True), out / "roots.csv", ROOT_UNITS, f"P.1127 ({args.dataset} data set) nonaccelerating transition: roots about the CG")
-        from ..report.lateral import lateral_root_table, lateral_roots_figure, write_lateral
+        from ..report.lateral import lateral_root_table, write_lateral
         write_lateral(tr.points, out, f"P.1127 ({args.dataset} data set) nonaccelerating transition")
         from ..report.linear_models import write_linear_models
         write_linear_models(tr.points, out, f"P.1127 ({args.dataset} data set) nonaccelerating transition")
         if args.figures:
+            from ..report.lateral_figures import lateral_roots_figure
             lateral_roots_figure(lateral_root_table(tr.points), out / "figures" / "lateral_roots.png",
                                  f"P.1127 ({args.dataset} data set): lateral roots along the nonaccelerating transition (JSBSim)")
         # Table I is Hawker Siddeley's accelerating transition: beside this one's points at

@@ -2,7 +2,8 @@
 
 The CSV contract (:mod:`~pyanalysis.report.export`, written by
 :mod:`~pyanalysis.report.csvfile`; the lateral tables :mod:`~pyanalysis.report.lateral`),
-the figures (:mod:`~pyanalysis.report.plots`), the per-run report
+the figures (:mod:`~pyanalysis.report.plots`; the lateral roots'
+:mod:`~pyanalysis.report.lateral_figures`), the per-run report
 (:mod:`~pyanalysis.report.run_report`), and the pages: docs/validation.md
 (:mod:`~pyanalysis.report.validation_page`, its tables :mod:`~pyanalysis.report.validation`,
 its lateral section :mod:`~pyanalysis.report.lateral_validation`), docs/reconstruction.md

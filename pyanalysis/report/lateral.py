@@ -1,5 +1,5 @@
-"""The lateral-directional outputs of a transition: ``lateral_derivatives.csv``,
-``lateral_roots.csv`` and the figure of the lateral roots.
+"""The lateral-directional tables of a transition: ``lateral_derivatives.csv`` and
+``lateral_roots.csv`` (their figure: :mod:`pyanalysis.report.lateral_figures`).
 
 In the CSV contract of :mod:`pyanalysis.report.export` (``#`` unit lines above the
 header, round-off written as 0, a ``point`` id that joins the files). The lateral
@@ -16,9 +16,10 @@ import pandas as pd
 
 from ..fdm.lateral import LATERAL_UNITS
 from .csvfile import write_csv
+from .lateral_figures import lateral_roots_figure  # noqa: F401  (moved to lateral_figures; old imports keep working)
 
 __all__ = ["LATERAL_DERIVATIVE_UNITS", "LATERAL_ROOT_UNITS", "lateral_derivative_table", "lateral_root_table",
-           "write_lateral", "lateral_roots_figure"]
+           "write_lateral"]
 
 _DERIVS = ("Yv", "Yp", "Yr", "Lv", "Lp", "Lr", "Nv", "Np", "Nr", "Yphi")
 
@@ -92,54 +93,3 @@ def write_lateral(points, out: Path | str, title: str) -> tuple[Path, Path]:
     r = write_csv(lateral_root_table(points), out / "lateral_roots.csv", LATERAL_ROOT_UNITS,
                   f"{title}: lateral-directional roots about the CG")
     return d, r
-
-
-_COLORS = {"dutch_roll": "C0", "roll_spiral_oscillation": "C3", "roll_subsidence": "C1", "spiral": "C2"}
-
-
-def lateral_roots_figure(roots: pd.DataFrame, path: Path | str, title: str) -> Path:
-    """The lateral roots along a transition: real parts and the oscillatory modes' frequency
-    against airspeed, with time to double of the most unstable root.
-
-    Parameters
-    ----------
-    roots : pandas.DataFrame
-        :func:`lateral_root_table`.
-    path : path
-        The PNG to write.
-    title : str
-        The figure's title (names the data set and the transition).
-    """
-    import matplotlib
-    import matplotlib.pyplot as plt
-
-    from .plots import STYLE
-    with matplotlib.rc_context(STYLE):
-        return _lateral_roots_figure(plt, roots, path, title)
-
-
-def _lateral_roots_figure(plt, roots, path, title):
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
-    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.13, top=0.84, wspace=0.25)  # no layout engine: cheaper
-    roots = roots[roots.im >= 0]
-    groups = [(m, roots[roots["mode_name"] == m], "o", c, m.replace("_", " ")) for m, c in _COLORS.items()]
-    groups.append(("low", roots[~roots["mode_name"].isin(list(_COLORS))], "x", "0.4", "below 40 kt (roll, yaw modes)"))
-    for _, g, marker, color, label in groups:
-        if len(g):
-            ax1.plot(g.V_kts, g.re, marker, color=color, ms=4, label=label)
-        osc = g[g.im > 0]
-        if len(osc):
-            ax2.plot(osc.V_kts, osc.im, marker, color=color, ms=4, label=label)
-    ax1.axhline(0.0, color="k", lw=0.8)
-    ax1.set_xlabel("Airspeed V (kt)")
-    ax1.set_ylabel("Real part (1/s; > 0 unstable)")
-    ax1.legend(fontsize=7, loc="lower left")  # a fixed place: "best" searches every point
-    ax1.set_title("lateral roots: real parts")
-    ax2.set_xlabel("Airspeed V (kt)")
-    ax2.set_ylabel("Damped frequency (rad/s)")
-    ax2.set_title("oscillatory lateral modes")
-    if ax2.has_data():
-        ax2.legend(fontsize=7, loc="upper left")
-    fig.suptitle(title, fontsize=10)
-    from .plots import save_figure
-    return save_figure(fig, path, dpi=100, pil_kwargs={"compress_level": 1})
