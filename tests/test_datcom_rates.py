@@ -121,8 +121,8 @@ def test_clr_dihedral_term_and_mach_factor_are_datcom_7_1_3_2_s(geo):
     [1 + (A + 2 cos L)/(A + 4 cos L) tan^2 L/8], B = sqrt(1 - M^2 cos^2 L), at M 0.3. Round-off."""
     A, L = geo.exposed_aspect_ratio, math.radians(geo.sweep_c4_deg)
     c, t = math.cos(L), math.tan(L)
-    assert R.clr_dihedral(geo) == pytest.approx(math.radians(GAMMA_DEG) * math.pi * A * math.sin(L) / (12 * (A + 4 * c)),
-                                                rel=1e-12)
+    dihedral = math.radians(GAMMA_DEG) * math.pi * A * math.sin(L) / (12 * (A + 4 * c))
+    assert R.clr_dihedral(geo) == pytest.approx(dihedral, rel=1e-12)
     B = math.sqrt(1 - (0.3 * c) ** 2)
     f = (1 + A * (1 - B * B) / (2 * B * (A * B + 2 * c)) + (A * B + 2 * c) / (A * B + 4 * c) * t * t / 8) / \
         (1 + (A + 2 * c) / (A + 4 * c) * t * t / 8)

@@ -143,7 +143,8 @@ def test_wing_cnbeta_per_cl2_is_eq_5_1_3_1_a(geo):
     (0.6545 c_r) over c-bar (104 in):
     1/(4 pi A) - tan L/(pi A (A + 4 cos L)) (cos L - A/2 - A^2/(8 cos L) + 6 x-bar sin L/A).
     Tolerance 3e-4 relative: the XML's span (22.81 ft for 22.8087) moves A by 1.1e-4, and the
-    expression, ratios of low powers of A, by at most a couple of times that. And its Mach factor, eq. 5.1.3.1-b written out, at M 0.3:
+    expression, ratios of low powers of A, by at most a couple of times that. And its Mach factor,
+    eq. 5.1.3.1-b written out, at M 0.3:
     (A + 4 cos L)/(AB + 4 cos L) (A^2 B^2 + 4AB cos L - 8 cos^2 L)/(A^2 + 4A cos L - 8 cos^2 L),
     B = sqrt(1 - M^2 cos^2 L), on the model's own A and sweep (round-off)."""
     tan_c4 = TAN_LE - 1.0 / A_W * (1 - LAMBDA) / (1 + LAMBDA)

@@ -100,7 +100,8 @@ def test_section_vi_tables():
     statement, the thesis's words once, each column's text in its order."""
     rows = [("accelerating, hover", "6.5 s", "8.8 s"), ("accelerating, stable from", "about 135 kt", "126 kt")]
     md = V.section_vi_roots(rows).splitlines()
-    assert md[2:] == ["| accelerating, hover | 6.5 s | 8.8 s |", "| accelerating, stable from | about 135 kt | 126 kt |"]
+    assert md[2:] == ["| accelerating, hover | 6.5 s | 8.8 s |",
+                      "| accelerating, stable from | about 135 kt | 126 kt |"]
     other = [(w, th, "x" + c) for w, th, c in rows]
     forms = V.section_vi_forms(["derived", "Fortran"], [rows, other]).splitlines()
     assert forms[0] == "| where | thesis (Sec. VI) | derived | Fortran |" and forms[1] == "|---|---|---|---|"

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import pytest
 
-from pyanalysis.model import jsbsim_root, load_fdm
+from pyanalysis.model import jsbsim_root
 from pyanalysis.studies import inputs as I
 
 THESIS_QUOTES = {

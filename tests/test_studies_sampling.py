@@ -21,7 +21,6 @@ study file's mistakes are refused by :func:`~pyanalysis.studies.spec.parse_study
 from __future__ import annotations
 
 import numpy as np
-import pytest
 from scipy import stats
 
 from pyanalysis.studies import sampling as S
