@@ -238,3 +238,20 @@ def test_nonaccelerating_in_every_form(data):
     for form in FORMS:
         q = in_form(pts, data, form)
         assert all(x.form == form and len(x.roots) == 4 for x in q)
+
+
+def test_a_form_is_resolved_once_into_its_object():
+    """Issue 28: the form's name resolves to one Form object (a Form is returned as it is),
+    check_form still gives the name, and a name that is not a form is an InputError naming
+    the three."""
+    from pyanalysis.errors import InputError
+    from pyanalysis.thesis.forms import FORMS, Form, check_form, resolve_form
+    for name in FORMS:
+        f = resolve_form(name)
+        assert isinstance(f, Form) and f.name == name and resolve_form(f) is f is resolve_form(name)
+        assert check_form(name) == name == check_form(f) and f.derived == (name == "derived")
+    for bad in ("exact", None, ["derived"]):
+        with pytest.raises(InputError, match="derived, printed, fortran"):
+            resolve_form(bad)
+    with pytest.raises(InputError, match="derived, printed, fortran"):
+        Form("exact")

@@ -19,6 +19,7 @@ import pandas as pd
 
 from ..model import AircraftData, FlightState
 from ..thesis.closed_form import derivatives
+from ..thesis.forms import resolve_form
 from ..thesis.table1 import load_table1
 from ..thesis.transitions import accelerating, isa_density, moment_trim_stick
 
@@ -49,7 +50,7 @@ def closed_form_at_table1(d: AircraftData, table: pd.DataFrame | None = None, th
         Attitude of the accelerating transition [deg].
     rpm_pct : float
         Engine speed [%].
-    form : {"derived", "printed", "fortran"}
+    form : {"derived", "printed", "fortran"} or Form
         The closed form's form (:mod:`pyanalysis.thesis.forms`).
 
     Returns
@@ -58,6 +59,7 @@ def closed_form_at_table1(d: AircraftData, table: pd.DataFrame | None = None, th
         V_kts, alpha_deg, nozzle_deg, stick_in and, per derivative, ``<name>_b``
         (body) and ``<name>_w`` (wind).
     """
+    form = resolve_form(form)  # once: the rows' evaluations check nothing again
     table = load_table1() if table is None else table
     rho = isa_density(H_FT)
     pts = accelerating(d, theta_deg=theta_deg, rpm_pct=rpm_pct)

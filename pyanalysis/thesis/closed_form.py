@@ -32,7 +32,7 @@ from dataclasses import replace
 from ..derivatives import CONTROL_STEPS, CONTROLS, ControlDerivatives, Derivatives, state_derivative
 from ..model import AircraftData, FlightState, control_travel
 from .forces import ForceModel, evaluate
-from .forms import check_form, section_iv_derivatives
+from .forms import resolve_form, section_iv_derivatives
 
 __all__ = ["derivatives", "derivatives_from_model", "control_derivatives"]
 
@@ -51,7 +51,7 @@ def derivatives_from_model(fm: ForceModel, d: AircraftData, x_ref_in: float | No
     x_ref_in, z_ref_in : float, optional
         Moment reference [in aft of the apex, in up from the FDL]; default the CG.
         The wing-body a.c. is ``d.x_ac_in, d.z_ac_in``.
-    form : {"derived", "printed", "fortran"}
+    form : {"derived", "printed", "fortran"} or Form
         The form of the closed form (:mod:`pyanalysis.thesis.forms`): derived
         exactly (the default, what the FDM computes), Section IV as printed, or
         as the Appendix B program computed it.
@@ -64,7 +64,8 @@ def derivatives_from_model(fm: ForceModel, d: AircraftData, x_ref_in: float | No
     Derivatives
         Body axes, about the reference.
     """
-    if check_form(form) != "derived":
+    form = resolve_form(form)
+    if not form.derived:
         return section_iv_derivatives(fm, d, form, x_ref_in, z_ref_in, exact)
     x_ref = d.x_cg_in if x_ref_in is None else x_ref_in
     z_ref = d.z_cg_in if z_ref_in is None else z_ref_in
@@ -120,7 +121,7 @@ def derivatives(state: FlightState, d: AircraftData, rho: float, x_ref_in: float
         Moment reference; default the CG.
     bleed_cost : bool
         Puffer thrust taken from the cold stream.
-    form : {"derived", "printed", "fortran"}
+    form : {"derived", "printed", "fortran"} or Form
         The form of the closed form (:mod:`pyanalysis.thesis.forms`).
 
     Returns

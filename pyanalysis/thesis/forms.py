@@ -43,10 +43,73 @@ from ..units import IN_PER_FT
 from .forces import ForceModel
 from ..errors import InputError
 
-__all__ = ["FORMS", "ERRATA", "Erratum", "check_form", "section_iv_derivatives", "quartic_theta0"]
+__all__ = ["FORMS", "Form", "resolve_form", "ERRATA", "Erratum", "check_form", "section_iv_derivatives",
+           "quartic_theta0"]
 
 FORMS = ("derived", "printed", "fortran")
 """The forms of the closed form: exact (the default, the FDM's), Sec. IV as printed, App. B's Fortran."""
+
+
+@dataclass(frozen=True)
+class Form:
+    """A form of the closed form, resolved once from its name (:func:`resolve_form`).
+
+    The public functions take the name (a str of :data:`FORMS`) or a ``Form``; they resolve
+    it once and pass the object down, so a point's several evaluations check nothing again.
+
+    Attributes
+    ----------
+    name : str
+        One of :data:`FORMS`.
+
+    Examples
+    --------
+    >>> resolve_form("fortran")
+    Form(name='fortran')
+    >>> resolve_form("derived").derived, str(resolve_form("printed"))
+    (True, 'printed')
+    """
+
+    name: str
+
+    def __post_init__(self):
+        if self.name not in FORMS:
+            raise InputError(f"unknown closed-form form {self.name!r}: choose from {', '.join(FORMS)}")
+
+    def __str__(self) -> str:
+        return self.name
+
+    @property
+    def derived(self) -> bool:
+        """Whether every term is taken derived exactly (the FDM's form)."""
+        return self.name == "derived"
+
+
+_FORM_OBJECTS = {name: Form(name) for name in FORMS}
+
+
+def resolve_form(form) -> Form:
+    """The :class:`Form` of ``form``, a name of :data:`FORMS` or a ``Form`` (returned as it is).
+
+    Parameters
+    ----------
+    form : str or Form
+
+    Returns
+    -------
+    Form
+
+    Raises
+    ------
+    pyanalysis.errors.InputError
+        If ``form`` is not a form, naming the forms.
+    """
+    if isinstance(form, Form):
+        return form
+    try:
+        return _FORM_OBJECTS[form]
+    except (KeyError, TypeError):
+        raise InputError(f"unknown closed-form form {form!r}: choose from {', '.join(FORMS)}") from None
 
 
 @dataclass(frozen=True)
@@ -93,33 +156,31 @@ ERRATA = (
 _IDS = tuple(e.id for e in ERRATA)
 
 
-def check_form(form: str) -> str:
-    """``form`` if it is one of :data:`FORMS`; else ValueError naming them.
+def check_form(form) -> str:
+    """The name of ``form`` if it is one of :data:`FORMS` (or a :class:`Form`); else
+    :class:`~pyanalysis.errors.InputError` (a ValueError) naming them (:func:`resolve_form`).
 
     Parameters
     ----------
-    form : str
+    form : str or Form
     """
-    if form not in FORMS:
-        raise InputError(f"unknown closed-form form {form!r}: choose from {', '.join(FORMS)}")
-    return form
+    return resolve_form(form).name
 
 
-def _choices(form: str, exact) -> dict:
-    check_form(form)
+def _choices(form: Form, exact) -> dict:
     exact = tuple(exact)
     unknown = [e for e in exact if e not in _IDS]
     if unknown:
         raise InputError(f"unknown errata {unknown}: choose from {', '.join(_IDS)}")
-    return {e: ("derived" if (form == "derived" or e in exact) else form) for e in _IDS}
+    return {e: ("derived" if (form.derived or e in exact) else form.name) for e in _IDS}
 
 
-def quartic_theta0(form: str, theta0_rad: float, exact=()) -> float:
+def quartic_theta0(form, theta0_rad: float, exact=()) -> float:
     """The attitude the quartic is solved with: theta_0, or 0 where the form drops it (E26).
 
     Parameters
     ----------
-    form : str
+    form : str or Form
         One of :data:`FORMS`.
     theta0_rad : float
         The reference attitude [rad].
@@ -133,10 +194,10 @@ def quartic_theta0(form: str, theta0_rad: float, exact=()) -> float:
     >>> quartic_theta0("fortran", 0.1), quartic_theta0("fortran", 0.1, exact=["E26"])
     (0.0, 0.1)
     """
-    return theta0_rad if _choices(form, exact)["E26"] == "derived" else 0.0
+    return theta0_rad if _choices(resolve_form(form), exact)["E26"] == "derived" else 0.0
 
 
-def section_iv_derivatives(fm: ForceModel, d: AircraftData, form: str, x_ref_in: float | None = None,
+def section_iv_derivatives(fm: ForceModel, d: AircraftData, form, x_ref_in: float | None = None,
                            z_ref_in: float | None = None, exact=()) -> Derivatives:
     """Section IV's derivatives in a given form, term by term.
 
@@ -146,7 +207,7 @@ def section_iv_derivatives(fm: ForceModel, d: AircraftData, form: str, x_ref_in:
         :func:`pyanalysis.thesis.forces.evaluate` at the reference condition.
     d : AircraftData
         The aircraft's data.
-    form : {"derived", "printed", "fortran"}
+    form : {"derived", "printed", "fortran"} or Form
         The form of every term not listed in ``exact``.
     x_ref_in, z_ref_in : float, optional
         Moment reference [in aft of the apex, in up from the FDL]; default the CG.
@@ -172,7 +233,7 @@ def section_iv_derivatives(fm: ForceModel, d: AircraftData, form: str, x_ref_in:
     a_T alpha_t with dV/du = cos(alpha), dV/dw = sin(alpha), V d(alpha)/du =
     -sin(alpha), V d(alpha)/dw = cos(alpha).
     """
-    c = _choices(form, exact)
+    c = _choices(resolve_form(form), exact)
     x_ref = d.x_cg_in if x_ref_in is None else x_ref_in
     z_ref = d.z_cg_in if z_ref_in is None else z_ref_in
     if c["E33"] != "derived":  # the program's H1 moves the reference along the FDL only: ZWB stays the CG's

@@ -40,7 +40,7 @@ from ..stability import modes, roots
 from ..units import G_FPS2, KTS_TO_FPS
 from .closed_form import derivatives_from_model
 from .forces import evaluate
-from .forms import check_form, quartic_theta0
+from .forms import Form, quartic_theta0, resolve_form
 
 __all__ = ["TransitionPoint", "accelerating", "nonaccelerating", "in_form", "end_warning", "isa_density", "isa_speed_of_sound_fps",
            "moment_trim_stick"]
@@ -148,7 +148,8 @@ def moment_trim_stick(state: FlightState, d: AircraftData, rho: float) -> tuple[
     return stick, M(stick)
 
 
-def _point(point_id, t, state, gamma, d, rho, residual, form="derived", exact=()):
+def _point(point_id, t, state, gamma, d, rho, residual, form: Form, exact=()):
+    # ``form`` resolved by the public entry point: nothing below checks it again
     fm = evaluate(state, d, rho)
     cg = derivatives_from_model(fm, d, form=form, exact=exact)
     ac = derivatives_from_model(fm, d, d.x_ac_in, d.z_ac_in, form=form, exact=exact)
@@ -158,7 +159,7 @@ def _point(point_id, t, state, gamma, d, rho, residual, form="derived", exact=()
         nozzle_deg=state.nozzle_deg, stick_in=state.stick_in, tail_incidence_deg=np.degrees(fm.parts["i_t"]),
         rcs_moment_lbft=fm.parts["M_R"], rpm_pct=state.rpm_pct, thrust_cold_lbf=fm.parts["T1"],
         thrust_hot_lbf=fm.parts["T2"], moment_residual_lbft=residual, body_cg=cg, body_ac=ac, roots=r,
-        modes=modes(r), form=form, state=state)
+        modes=modes(r), form=form.name, state=state)
 
 
 def in_form(points: list, d: AircraftData, form: str, exact=(), h_ft: float = 500.0) -> list:
@@ -173,12 +174,13 @@ def in_form(points: list, d: AircraftData, form: str, exact=(), h_ft: float = 50
         From :func:`accelerating` or :func:`nonaccelerating` with the same ``d``
         and ``h_ft``.
     d : AircraftData
-    form : {"derived", "printed", "fortran"}
+    form : {"derived", "printed", "fortran"} or Form
     exact : sequence of str
         Errata taken in the derived form (:func:`pyanalysis.thesis.forms.section_iv_derivatives`).
     h_ft : float
         The altitude the points were trimmed at [ft].
     """
+    form = resolve_form(form)
     rho = isa_density(h_ft)
     out = []
     for p in points:
@@ -208,14 +210,14 @@ def accelerating(d: AircraftData, theta_deg: float = 6.0, rpm_pct: float = 95.0,
         Euler step [s]; the thesis's is 1 s.
     h_ft : float
         Altitude for the density [ft].
-    form : {"derived", "printed", "fortran"}
-        The closed form's form at each point (:mod:`pyanalysis.thesis.forms`).
+    form : {"derived", "printed", "fortran"} or Form
+        The closed form's form at each point (:mod:`pyanalysis.thesis.forms`), resolved once.
 
     Returns
     -------
     list of TransitionPoint, from the hover to the nozzles at 0 deg.
     """
-    check_form(form)
+    form = resolve_form(form)
     if not rate_dps > 0:
         raise InputError(f"nozzle rate must be positive, got {rate_dps:g} deg/s")
     if not dt > 0:
@@ -263,8 +265,8 @@ def nonaccelerating(d: AircraftData, alpha_deg: float = 6.0, dV_fps: float = 10.
         Altitude for the density [ft].
     V_max_fps : float
         Give up above this speed if the nozzles have not reached 0 deg.
-    form : {"derived", "printed", "fortran"}
-        The closed form's form at each point (:mod:`pyanalysis.thesis.forms`).
+    form : {"derived", "printed", "fortran"} or Form
+        The closed form's form at each point (:mod:`pyanalysis.thesis.forms`), resolved once.
 
     Returns
     -------
@@ -272,7 +274,7 @@ def nonaccelerating(d: AircraftData, alpha_deg: float = 6.0, dV_fps: float = 10.
     """
     if not dV_fps > 0:
         raise InputError(f"speed step must be positive, got {dV_fps:g} ft/s")
-    check_form(form)
+    form = resolve_form(form)
     from scipy import optimize
 
     rho = isa_density(h_ft)
