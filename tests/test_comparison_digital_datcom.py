@@ -182,9 +182,6 @@ def test_the_rows_are_every_term_at_every_printed_condition(rows):
         assert r.lateral == (r.term in LATERAL_TERMS)
 
 
-@pytest.mark.xfail(strict=True, reason="bug: datcom_table on text that is not Digital Datcom's output raises a "
-                                       "bare KeyError ('WING-BODY-VERTICAL TAIL-HORIZONTAL TAIL') that does not "
-                                       "say the text has no whole-aircraft block")
 def test_text_that_is_not_digital_datcoms_output_is_refused(data):
     """Bad input: a file that is not Digital Datcom's output (here a deck's first line) should
     be refused with a ValueError saying that its whole-aircraft block is missing."""

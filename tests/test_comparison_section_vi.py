@@ -241,8 +241,6 @@ def test_an_unknown_form_is_refused(data, acc):
         S.section_vi_rows(data, ("accelerating",), form="exact", points={"accelerating": acc})
 
 
-@pytest.mark.xfail(strict=True, reason="bug: section_vi_rows ignores a transition name it does not know "
-                                       "('accelerated') and returns no rows instead of refusing it")
 def test_an_unknown_transition_is_refused(data):
     """Bad input: a transition that is neither ``accelerating`` nor ``nonaccelerating`` should be
     refused with a ValueError naming the two."""

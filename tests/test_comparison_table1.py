@@ -202,9 +202,6 @@ def test_an_unknown_form_is_refused_with_the_choices(data):
         T.closed_form_at_table1(data, T.load_table1().iloc[:1], form="exact")
 
 
-@pytest.mark.xfail(strict=True, reason="bug: xu_breakdown at a speed that is not a Table I row raises a bare "
-                                       "IndexError ('single positional indexer is out-of-bounds') instead of "
-                                       "saying which speeds Table I has")
 def test_a_speed_off_table1_is_refused_with_the_speeds(data):
     """Bad input: X_u's breakdown is at a Table I row; another speed (110 kt) should be refused
     with a ValueError naming Table I's speeds."""

@@ -208,9 +208,6 @@ def test_exposed_semispan_of_a_tapered_panel():
     assert G.exposed_semispan_ft(10.0, 0.5, 10.0, 112.0) == pytest.approx(8.0, rel=1e-12)
 
 
-@pytest.mark.xfail(strict=True, reason="bug: body_x0_ft tests slope.min() < 0 with no tolerance; on a cylinder "
-                                       "np.polyfit's round-off gives slopes of -4e-16, so x_1 is a middle station "
-                                       "(6 of 12 ft) instead of the documented l_B branch")
 def test_x0_of_a_body_whose_area_never_falls():
     """Datcom 4.2.1.1's x_1 is where the area falls fastest; on a cylinder it never falls, and x_1
     is then the body's length, so x_0 = 0.378 l_B + 0.527 l_B = 0.905 l_B (worked by hand)."""

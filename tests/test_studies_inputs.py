@@ -143,10 +143,6 @@ def test_jsbsim_properties_are_jsbsims_own_for_the_data_set(data, fdm):
     assert props and all(fdm[k] == pytest.approx(v, abs=1e-12) for k, v in props.items()), props
 
 
-@pytest.mark.xfail(strict=True, reason="bug: the intake's side-force momentum drag (force intake-momentum-y, "
-                                       "at the intake station) is not in STATION_FORCES, so a study or data set "
-                                       "that moves the intake leaves it behind (aircraft/P1127-reconstructed has "
-                                       "the intake at -100 in and intake-momentum-y at -60 in)")
 def test_every_force_at_a_moved_station_moves(data):
     """Every force of the aircraft file (read here with xml.etree) located at the intake's or a
     nozzle's station, on the plane of symmetry, is among those ``jsbsim_properties`` moves
@@ -168,8 +164,6 @@ def test_an_unknown_input_is_refused(data):
         I.apply_inputs(data, {"intake_height_in": 10.0})
 
 
-@pytest.mark.xfail(strict=True, reason="bug: apply_inputs does not check ``nozzles``; a misspelt placement "
-                                       "('hover-balance') is silently taken as 'fixed'")
 def test_an_unknown_nozzle_placement_is_refused(data):
     """Bad input: a nozzle placement that is not one of ``NOZZLE_PLACEMENTS`` should be refused
     with a ValueError naming them."""

@@ -311,7 +311,7 @@
      </sum>
     </product>
    </function>
-   <location unit="IN"> <x> -60.0 </x> <y> 0 </y> <z> 0 </z> </location>
+   <location unit="IN"> <x> -46.4514 </x> <y> 0 </y> <z> 0 </z> </location>
    <direction> <x> 0 </x> <y> 1 </y> <z> 0 </z> </direction>
   </force>
 

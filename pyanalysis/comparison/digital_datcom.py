@@ -119,6 +119,9 @@ def datcom_table(d, output: str) -> list[DatcomRow]:
     from ..datcom.digital import LATERAL_TERMS, model_coefficients, read_output
     from ..model import load_fdm
     r = read_output(output)
+    if _FULL not in r["static"] or _FULL not in r["dynamic"]:
+        from ..errors import InputError
+        raise InputError(f"not Digital Datcom's output of the whole aircraft: no {_FULL} block")
     R = 180.0 / math.pi
     fdm = load_fdm()
     lon = _longitudinal(d)

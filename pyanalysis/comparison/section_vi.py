@@ -59,6 +59,10 @@ def section_vi_rows(d: AircraftData, transitions=("accelerating", "nonaccelerati
         Errata taken in the derived form (:func:`pyanalysis.thesis.forms.section_iv_derivatives`).
     """
     from ..thesis.transitions import in_form, nonaccelerating
+    unknown = [t for t in transitions if t not in ("accelerating", "nonaccelerating")]
+    if unknown:
+        from ..errors import InputError
+        raise InputError(f"unknown transition(s) {', '.join(map(repr, unknown))}: accelerating, nonaccelerating")
     points = {} if points is None else points
 
     def get(name, run):

@@ -91,6 +91,9 @@ def xu_breakdown(d: AircraftData, V_kts: float) -> dict:
     """
     from ..thesis.forces import evaluate
     t = load_table1()
+    if not (t.V_kts == V_kts).any():
+        from ..errors import InputError
+        raise InputError(f"{V_kts:g} kt is not a Table I speed: Table I has {', '.join(f'{v:g}' for v in t.V_kts)} kt")
     r = t[t.V_kts == V_kts].iloc[0]
     c = closed_form_at_table1(d, t[t.V_kts == V_kts])
     s = FlightState.from_airspeed(r.V_kts, r.alpha_deg, theta_deg=6.0, nozzle_deg=float(c.nozzle_deg.iloc[0]),

@@ -81,7 +81,10 @@ def body_x0_ft(x_ft: np.ndarray, area_ft2: np.ndarray) -> tuple[float, float]:
         c = np.polyfit(xs, ys, 2)
         slope[i] = 2 * c[0] * x_ft[i] + c[1]
     l_B = x_ft[-1] - x_ft[0]
-    x1 = float(x_ft[int(np.argmin(slope))] - x_ft[0]) if slope.min() < 0 else float(l_B)
+    # "Falls" beyond the parabola fit's round-off (1e-12 of the largest area per foot): a
+    # cylinder's slopes of -4e-16 are not a fall, and its x_1 is l_B.
+    falls = slope.min() < -1e-12 * max(float(np.max(np.abs(area_ft2))), 1e-300) / max(float(l_B), 1e-300)
+    x1 = float(x_ft[int(np.argmin(slope))] - x_ft[0]) if falls else float(l_B)
     return x1, 0.378 * l_B + 0.527 * x1
 
 

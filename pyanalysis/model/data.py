@@ -32,7 +32,7 @@ _STATIONS = {
     "tail_ac": "tail-lift-z",
 }
 
-STATION_FORCES = {"intake": ("intake-momentum-x", "intake-momentum-z", "intake-jet-induced"),
+STATION_FORCES = {"intake": ("intake-momentum-x", "intake-momentum-z", "intake-momentum-y", "intake-jet-induced"),
                   "cold_nozzle": ("cold-nozzle-x", "cold-nozzle-z"), "hot_nozzle": ("hot-nozzle-x", "hot-nozzle-z")}
 """The JSBSim external forces acting at each station of :class:`AircraftData` that a data set or
 a study moves (aircraft/P1127/P1127.xml): a station moved moves all of its forces."""

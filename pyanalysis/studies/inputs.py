@@ -197,6 +197,9 @@ def apply_inputs(d: AircraftData, values: dict, nozzles: str = "hover_balance") 
     unknown = set(values) - set(BY_NAME)
     if unknown:
         raise KeyError(f"unknown inputs {sorted(unknown)}")
+    if nozzles not in NOZZLE_PLACEMENTS:
+        from ..errors import InputError
+        raise InputError(f"unknown nozzle placement {nozzles!r}: {', '.join(NOZZLE_PLACEMENTS)}")
     for inp in INPUTS:
         if inp.name == "engine_x_offset_in" and nozzles == "hover_balance" and set(values) & set(_BALANCED):
             d = nozzles_from_hover_balance(d, _spacing(d))
