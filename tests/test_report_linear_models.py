@@ -53,3 +53,20 @@ def test_bookkeeping_mat_and_csv_hold_the_same_numbers(written):
     a = t[(t.plane == "lat") & (t.matrix == "B") & (t.row == "p_rad_sec") & (t.column == "aileron_norm")]
     np.testing.assert_allclose(a["value"].to_numpy(), d["lat_B"][:, 1, 0], rtol=1e-9)
     assert len(t) == len(d["V_kts"]) * (16 + 12 + 16 + 12 + 16 + 8 + 16 + 8)
+
+
+def test_two_runs_write_the_same_mat_file_byte_for_byte(accelerating, tmp_path):
+    """The MAT-file carries no time of writing (scipy puts one in its header): the same points
+    give the same bytes, so a run's manifest hashes are reproducible; scipy still reads it."""
+    import time
+
+    import scipy.io
+
+    from pyanalysis.report.linear_models import write_linear_models
+    a, b = tmp_path / "a", tmp_path / "b"
+    a.mkdir(), b.mkdir()
+    write_linear_models(accelerating.points, a, "t")
+    time.sleep(1.1)  # scipy's header time is to the second
+    write_linear_models(accelerating.points, b, "t")
+    assert (a / "linear_models.mat").read_bytes() == (b / "linear_models.mat").read_bytes()
+    assert scipy.io.loadmat(a / "linear_models.mat")["__header__"].startswith(b"MATLAB 5.0 MAT-file")

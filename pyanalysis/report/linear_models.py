@@ -84,6 +84,7 @@ def write_linear_models(points, out: Path | str, title: str) -> list:
     npz, mat, csv = out / "linear_models.npz", out / "linear_models.mat", out / "linear_models.csv"
     np.savez(npz, **d)
     savemat(mat, {k: (v.astype(object) if v.dtype.kind == "U" else v) for k, v in d.items()}, do_compression=True)
+    _fixed_mat_header(mat, title)
     lines = [f"# {title}: the linear models at each point, x_dot = A x + B u, y = C x + D u "
              "(body axes about the CG; states and inputs in the units of their names)",
              "point,V_kts,plane,matrix,row,column,value"]
@@ -98,3 +99,13 @@ def write_linear_models(points, out: Path | str, title: str) -> list:
                         lines.append(f"{pid},{V:.6g},{plane},{m},{rn},{cn},{M[r, c]:.10g}")
     csv.write_text("\n".join(lines) + "\n")
     return [npz, mat, csv]
+
+
+def _fixed_mat_header(path: Path, title: str) -> None:
+    """Replace the MAT-file's 116-byte descriptive header, where scipy writes the time of
+    writing, with a fixed text: the same run writes the same bytes (a run's folder is compared
+    by hash in its manifest). The header is free text in the MAT-file 5 format."""
+    text = f"MATLAB 5.0 MAT-file, written by pyanalysis: {title}".encode("ascii", "replace")[:116]
+    with open(path, "r+b") as f:
+        f.write(text.ljust(116, b" "))
+
