@@ -93,3 +93,18 @@ def test_the_layout_table_lists_every_package():
     packages = sorted(p.parent.name for p in (REPO_ROOT / "pyanalysis").glob("*/__init__.py"))
     missing = [name for name in packages if f"| `pyanalysis/{name}/` |" not in text]
     assert not missing, missing
+
+
+def test_every_module_has_its_test_file():
+    """Issue 28, item 5: the tests mirror the code: every module pyanalysis/PKG/NAME.py has
+    tests/test_PKG_NAME.py (a top-level module pyanalysis/NAME.py: tests/test_NAME.py)."""
+    root = REPO_ROOT / "pyanalysis"
+    missing = []
+    for path in sorted(root.rglob("*.py")):
+        if path.name == "__init__.py" or "jsbsim_root" in path.parts:
+            continue
+        parts = path.relative_to(root).with_suffix("").parts
+        name = "test_" + "_".join(parts) + ".py"
+        if not (REPO_ROOT / "tests" / name).is_file():
+            missing.append(f"{path.relative_to(REPO_ROOT)} -> tests/{name}")
+    assert not missing, missing
