@@ -20,6 +20,32 @@ os.environ.setdefault("MPLBACKEND", "Agg")  # as the tools choose: figures to fi
 from pyanalysis.model import aircraft_data, load_fdm  # noqa: E402
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
+THESIS_NAME = "GAM-AE-68-11-winters-1968.txt"
+
+
+def thesis_path() -> Path | None:
+    """The thesis's text: $P1127_THESIS_TXT, else ../shared/thesis/ next to the checkout; None if
+    neither is there (a clone outside the workplace)."""
+    for c in (os.environ.get("P1127_THESIS_TXT"), REPO_ROOT.parent / "shared" / "thesis" / THESIS_NAME):
+        if c and Path(c).is_file():
+            return Path(c)
+    return None
+
+
+def thesis_lines() -> list:
+    """The thesis's lines (line n is ``[n - 1]``); the calling test is skipped without the text."""
+    path = thesis_path()
+    if path is None:
+        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
+    return path.read_text(encoding="utf-8").splitlines()
+
+
+def quotes_off_their_lines(lines: list, quotes: dict) -> dict:
+    """Of ``quotes`` (line number -> text), those not on their line, whitespace-normalised: line
+    -> the line's first 100 characters. Empty when every quote is where it is cited."""
+    def norm(text):
+        return " ".join(text.split())
+    return {n: lines[n - 1][:100] for n, q in quotes.items() if norm(q) not in norm(lines[n - 1])}
 
 
 @pytest.fixture

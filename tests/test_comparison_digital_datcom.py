@@ -19,12 +19,13 @@ What is checked, and where each expectation comes from:
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
 
 import pytest
 
 from pyanalysis.comparison import digital_datcom as D
+
+from conftest import quotes_off_their_lines, thesis_lines
 
 OUT = Path(__file__).resolve().parent / "data" / "datcom" / "datcom.out"
 PER_RAD = 180.0 / math.pi
@@ -81,22 +82,9 @@ is under 0.05 %; 0.3 % is six times that, and a term left out or a factor (1 - d
 too many moves a value by 10 % or more."""
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_thesis_quotes_are_on_their_lines():
     """Every thesis line this file cites holds the text quoted for it (whitespace-normalised)."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 

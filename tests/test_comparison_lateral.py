@@ -15,14 +15,14 @@ What is checked, and where each expectation comes from:
 
 from __future__ import annotations
 
-import os
 import re
-from pathlib import Path
 
 import pytest
 
 from pyanalysis.comparison import lateral as L
 from pyanalysis.errors import InputError
+
+from conftest import quotes_off_their_lines, thesis_lines
 
 THESIS_QUOTES = {
     1269: "I. A. Fisher has indicated that the P-1127 is laterally unstable at low speeds (Ref 8:4)",
@@ -36,22 +36,9 @@ X_INTAKE_IN = -60.0   # docs/data-provenance.md "intake": l_N = 60 in ahead of t
 IZZ = 27760.0         # aircraft/P1127/P1127.xml <izz>
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_thesis_quotes_are_on_their_lines():
     """Every thesis line this file cites holds the text quoted for it (whitespace-normalised)."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 

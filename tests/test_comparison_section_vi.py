@@ -18,8 +18,6 @@ What is checked, and where each expectation comes from:
 from __future__ import annotations
 
 import math
-import os
-from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -27,6 +25,8 @@ import pytest
 
 from pyanalysis.comparison import section_vi as S
 from pyanalysis.errors import InputError
+
+from conftest import quotes_off_their_lines, thesis_lines
 
 THESIS_QUOTES = {
     1229: "characterized by three unstable roots, two oscillatory and one real",
@@ -63,22 +63,9 @@ IYY = 23640.0         # aircraft/P1127/P1127.xml <iyy>
 S_W, A_W, C_R, LAMBDA, TAN_LE = 186.0, 2.797, 140.0, 0.4, 0.84   # thesis lines 1474, 1494, 1484, 1496
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_thesis_quotes_are_on_their_lines():
     """Every thesis line this file cites holds the text quoted for it (whitespace-normalised)."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 

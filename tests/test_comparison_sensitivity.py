@@ -16,12 +16,11 @@ Bad input: a derivative name the table does not have.
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import pytest
 
 from pyanalysis.comparison import sensitivity as S
+
+from conftest import quotes_off_their_lines, thesis_lines
 
 THESIS_QUOTES = {
     1823: "b_v = 264.42",            # App. A: the vortex span
@@ -40,22 +39,9 @@ S_T_XML = 43.83      # aircraft/P1127/P1127.xml <htailarea>: A_T 3.26 and the ch
 TAIL_MEAN_CHORD_IN = (67.0 + 21.0) / 2.0   # thesis line 1789
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_thesis_quotes_are_on_their_lines():
     """Every thesis line this file cites holds the text quoted for it (whitespace-normalised)."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 

@@ -17,12 +17,11 @@ the tests see that its result is passed through. Checked against outside numbers
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import pytest
 
 from pyanalysis.comparison import validation as V
+
+from conftest import quotes_off_their_lines, thesis_lines
 
 THESIS_QUOTES = {
     286: "The C.G. range is approximately from 0.095 to 0.145 of the mean aerodynamic chord",
@@ -37,22 +36,9 @@ CG_AFT_MAC = 0.145    # thesis line 286
 STUB = {"stand-in": "lateral_results"}
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_thesis_quotes_are_on_their_lines():
     """Every thesis line this file cites holds the text quoted for it (whitespace-normalised)."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 

@@ -18,35 +18,22 @@ What is checked, and where each expectation comes from:
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import replace
-from pathlib import Path
 
 import pytest
 
 from pyanalysis.datcom import charts as ch
 from pyanalysis.datcom import controls as C
 
+from conftest import quotes_off_their_lines, thesis_lines
+
 THESIS_QUOTES = {1415: "= 6.60", 1417: "c_{l\\alpha} \\text{ of 65-009} = 6.50"}
 CLA_THEORY, CLA_MEASURED = 6.60, 6.50     # thesis lines 1415, 1417, per rad
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_thesis_quotes_are_on_their_lines():
     """Every thesis line this file cites holds the text quoted for it (whitespace-normalised)."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 

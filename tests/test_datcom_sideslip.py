@@ -21,13 +21,14 @@ What is checked, and where each expectation comes from:
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
 from pyanalysis.datcom import sideslip as S
+
+from conftest import thesis_lines
 
 OUT = Path(__file__).resolve().parent / "data" / "datcom" / "datcom.out"
 OUT_QUOTES = {  # datcom.out line: text (the M 0.2 flight condition, then the alpha 0 rows), per deg
@@ -51,14 +52,6 @@ MAC_IN = 2.0 / 3.0 * C_R_IN * (1 + LAMBDA + LAMBDA ** 2) / (1 + LAMBDA)   # 104 
 PER_RAD = 180.0 / math.pi
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_thesis_and_output_quotes_are_on_their_lines():
     """Every line of the thesis and of the stored Digital Datcom output this file types a number
     from holds it (whitespace-normalised)."""
@@ -66,10 +59,7 @@ def test_thesis_and_output_quotes_are_on_their_lines():
     out = OUT.read_text().splitlines()
     assert not {n: out[n - 1] for n, q in OUT_QUOTES.items() if norm(q) not in norm(out[n - 1])}
     assert "WING ALONE CONFIGURATION" in out[196] and "WING-BODY CONFIGURATION" in out[310]
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
+    lines = thesis_lines()
     bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
     assert not bad, bad
 

@@ -18,16 +18,16 @@ their thesis lines, not with the geometry the generator was given:
 from __future__ import annotations
 
 import math
-import os
 import re
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from pyanalysis.flightgear import model3d as M
 from pyanalysis.model import jsbsim_root, load_fdm
+
+from conftest import quotes_off_their_lines, thesis_lines
 
 THESIS_QUOTES = {
     1474: "(132.1/186)", 1494: "(2.797)", 1484: "56 / 140 = .4",
@@ -46,22 +46,9 @@ SPACING_M = 50.0 * IN                        # docs/data-provenance.md: h_T2 - h
 AIRCRAFT = jsbsim_root() / "aircraft" / "P1127" / "P1127.xml"
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_thesis_quotes_are_on_their_lines():
     """Every thesis line this file cites holds the text quoted for it (whitespace-normalised)."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 

@@ -39,14 +39,14 @@ the smallest mutation effect.
 from __future__ import annotations
 
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import pyanalysis
 from pyanalysis import FlightState, apply_state
+
+from conftest import quotes_off_their_lines, thesis_lines
 
 REL = 3e-3  # the module docstring's argument
 
@@ -495,22 +495,10 @@ def test_wing_tip_puffer_force_in_the_hover(fdm):
 
 # --- The citations ------------------------------------------------------------------------------------
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
 
 def test_thesis_quotes_are_on_their_lines():
     """Every thesis line this file cites holds the text quoted for it."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 

@@ -21,12 +21,11 @@ rounding (three decimals of an inch, 5e-4 in, doubled).
 import math
 import os
 import shutil
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from conftest import REPO_ROOT
+from conftest import REPO_ROOT, quotes_off_their_lines, thesis_lines
 from pyanalysis.errors import InputError, ModelFileError
 from pyanalysis.model.files import (AIRCRAFT, clip_range, control_travel, declared, hover_nozzle_deg, jsbsim_root,
                                     nozzle_range_deg, root_of, rpm_range_pct, script_path, stick_range_in, xml_files,
@@ -212,13 +211,6 @@ def test_an_edited_copy_is_read_not_the_package(tmp_path):
 
 def test_thesis_quotes_are_on_their_lines():
     """Bookkeeping: every thesis line this file cites holds the text quoted for it."""
-    name = "GAM-AE-68-11-winters-1968.txt"
-    found = [Path(c) for c in (os.environ.get("P1127_THESIS_TXT"), REPO_ROOT.parent / "shared" / "thesis" / name)
-             if c and Path(c).is_file()]
-    if not found:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = found[0].read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 

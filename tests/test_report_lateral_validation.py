@@ -10,24 +10,14 @@ in either case, and the section's citation of the thesis (Fisher's words on the 
 from __future__ import annotations
 
 import math
-import os
 import re
-from pathlib import Path
 from types import SimpleNamespace
-
-import pytest
 
 from pyanalysis.report.lateral_validation import lateral_section
 
+from conftest import thesis_lines
+
 FISHER_LINE = 1269   # the line the section cites for Fisher's remark
-
-
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
 
 
 def _ld(Yv, Lv, Lp, Nv, Nr):
@@ -61,10 +51,7 @@ def test_the_section_cites_fishers_remark_on_its_line():
     1269: that line of the thesis holds those words."""
     text = lateral_section(_results())
     assert f"thesis line {FISHER_LINE}" in text and '"the P-1127 is\nlaterally unstable at low speeds"' in text
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    line = path.read_text(encoding="utf-8").splitlines()[FISHER_LINE - 1]
+    line = thesis_lines()[FISHER_LINE - 1]
     assert "the P-1127 is laterally unstable at low speeds" in line
 
 

@@ -11,8 +11,6 @@ the "=" and "none" conventions; the row and column counts.
 from __future__ import annotations
 
 import math
-import os
-from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -20,6 +18,8 @@ import pytest
 from pyanalysis.comparison.section_vi import EFFECT_COLUMNS
 from pyanalysis.report import validation as V
 from pyanalysis.thesis.table1 import load_table1
+
+from conftest import quotes_off_their_lines, thesis_lines
 
 THESIS_QUOTES = {
     1075: "100 .0075 -.31 -.036 .00774 -.0922 -.379 .0045 .0080",   # Table I at 100 kt (body axes, M'_q')
@@ -31,22 +31,9 @@ XU_100, ZW_100, MQ_100 = -.036, -.379, -.31   # thesis line 1075
 SECTION_VI = "| thesis (Sec. VI) | 6.5 | 8 | 1.65 | 2.5 | 110 | 21.8 | 135 | 2 | 0.7 | 55 | 23 |"   # lines 1231-1237
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_thesis_quotes_are_on_their_lines():
     """Every thesis line this file cites holds the text quoted for it (whitespace-normalised)."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 

@@ -34,7 +34,6 @@ cent where the thesis uses fractions (.95).
 from __future__ import annotations
 
 import math
-import os
 import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
@@ -58,15 +57,7 @@ XML_FILES = {
     "lateral-hold": ROOT / "systems" / "P1127-lateral-hold.xml",
 }
 PROVENANCE = ROOT / "docs" / "data-provenance.md"
-THESIS_NAME = "GAM-AE-68-11-winters-1968.txt"
-
-
-def thesis_path() -> Path | None:
-    """$P1127_THESIS_TXT, else ../shared/thesis/ next to the checkout."""
-    for c in (os.environ.get("P1127_THESIS_TXT"), ROOT.parent / "shared" / "thesis" / THESIS_NAME):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
+from conftest import THESIS_NAME, thesis_path  # noqa: E402  (the one finder of the thesis's text)
 
 
 # --- Reading the XML ----------------------------------------------------------------------

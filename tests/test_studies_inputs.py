@@ -19,14 +19,14 @@ What is checked, and where each expectation comes from:
 from __future__ import annotations
 
 import math
-import os
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import pytest
 
 from pyanalysis.model import jsbsim_root
 from pyanalysis.studies import inputs as I
+
+from conftest import quotes_off_their_lines, thesis_lines
 
 THESIS_QUOTES = {
     1971: "T1=6450.+C1*V", 1991: "T2=7500.+C5*V", 418: "about 200 lbf",
@@ -48,22 +48,9 @@ PROVENANCE = {"weight_lbf": (13000.0, 1e-9), "ky_ratio": (0.36, 3e-5), "cg_mac":
 AIRCRAFT = jsbsim_root() / "aircraft" / "P1127" / "P1127.xml"
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_thesis_quotes_are_on_their_lines():
     """Every thesis line this file cites holds the text quoted for it (whitespace-normalised)."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 

@@ -18,8 +18,6 @@ What is checked, and where each expectation comes from:
 from __future__ import annotations
 
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -27,6 +25,8 @@ import pytest
 from pyanalysis.derivatives import Derivatives
 from pyanalysis.stability import modes
 from pyanalysis.studies import outputs as O
+
+from conftest import quotes_off_their_lines, thesis_lines
 
 THESIS_QUOTES = {
     1103: "X_u u + X_w w - g\\theta \\cos\\theta_0 = \\dot{u} + qw_0",
@@ -39,22 +39,9 @@ README_UNITS = {"Xu": "1/s", "Xw": "1/s", "Zu": "1/s", "Zw": "1/s", "Mq": "1/s",
 G = 32.174
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_thesis_quotes_are_on_their_lines():
     """Every thesis line this file cites holds the text quoted for it (whitespace-normalised)."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = path.read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 

@@ -12,7 +12,6 @@ holding or failing as its numbers say.
 
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
@@ -20,7 +19,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import REPO_ROOT
+from conftest import REPO_ROOT, thesis_lines
 from pyanalysis.studies import page as P
 from pyanalysis.studies.inputs import BY_NAME
 from pyanalysis.studies.spec import parse_study
@@ -32,20 +31,9 @@ RECOMMENDATION = ("The programs of Appendices B and C with slight modifications 
                   "the stability")
 
 
-def _thesis_path():
-    name = "GAM-AE-68-11-winters-1968.txt"
-    for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared" / "thesis" / name):
-        if c and Path(c).is_file():
-            return Path(c)
-    return None
-
-
 def test_the_recommendation_is_the_thesis_s_words():
     """The recommendation the page opens with is thesis line 1271, word for word."""
-    path = _thesis_path()
-    if path is None:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    line = path.read_text(encoding="utf-8").splitlines()[RECOMMENDATION_LINE - 1]
+    line = thesis_lines()[RECOMMENDATION_LINE - 1]
     assert RECOMMENDATION in " ".join(line.split())
 
 

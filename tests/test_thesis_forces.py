@@ -31,13 +31,11 @@ segment's slope) are held to round-off.
 """
 
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from conftest import REPO_ROOT
+from conftest import quotes_off_their_lines, thesis_lines
 from pyanalysis.errors import InputError
 from pyanalysis.model import FlightState
 from pyanalysis.thesis.forces import Component, evaluate, pegasus, table, table_slope
@@ -333,12 +331,5 @@ def test_an_unknown_component_is_a_clear_error(data):
 
 def test_thesis_quotes_are_on_their_lines():
     """Bookkeeping: every thesis line this file cites holds the text quoted for it."""
-    name = "GAM-AE-68-11-winters-1968.txt"
-    found = [Path(c) for c in (os.environ.get("P1127_THESIS_TXT"), REPO_ROOT.parent / "shared" / "thesis" / name)
-             if c and Path(c).is_file()]
-    if not found:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = found[0].read_text(encoding="utf-8").splitlines()
-    norm = lambda s: " ".join(s.split())  # noqa: E731
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad

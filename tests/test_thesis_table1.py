@@ -16,12 +16,10 @@ no bad input to refuse.
 """
 
 import math
-import os
-from pathlib import Path
 
 import pytest
 
-from conftest import REPO_ROOT
+from conftest import thesis_lines
 from pyanalysis.thesis.table1 import TABLE1_FILE, load_table1, table1_speeds_kts
 
 # thesis line: (V kt, alpha deg, sin a, cos a, sin^2 a, X'u', X'w', Z'u', Z'w', M'u'); "6 1/2" = 6.5
@@ -134,12 +132,7 @@ def test_printed_sin2_is_the_square_of_the_printed_sin(V):
 def test_typed_rows_are_on_their_thesis_lines():
     """Bookkeeping: each typed row is the text of its thesis line (tab-separated; the degree
     signs and "6 1/2" as printed), and the table's title is on lines 1060-1061."""
-    name = "GAM-AE-68-11-winters-1968.txt"
-    found = [Path(c) for c in (os.environ.get("P1127_THESIS_TXT"), REPO_ROOT.parent / "shared" / "thesis" / name)
-             if c and Path(c).is_file()]
-    if not found:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    lines = found[0].read_text(encoding="utf-8").splitlines()
+    lines = thesis_lines()
     for n, text in HEADER_LINES.items():
         assert lines[n - 1].strip() == text, (n, lines[n - 1])
 

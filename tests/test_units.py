@@ -69,13 +69,6 @@ def test_inches_per_foot_is_the_ratio_of_the_definitions():
 
 def test_the_thesis_line_quoted_is_on_its_line():
     """Bookkeeping: the thesis text quoted above is on line 159 of the thesis file."""
-    import os
-    from pathlib import Path
-    name = "GAM-AE-68-11-winters-1968.txt"
-    found = [Path(c) for c in (os.environ.get("P1127_THESIS_TXT"), Path(__file__).resolve().parents[2] / "shared"
-                               / "thesis" / name) if c and Path(c).is_file()]
-    if not found:
-        pytest.skip("thesis text not found: set P1127_THESIS_TXT")
-    path = found[0]
-    line = path.read_text(encoding="utf-8").splitlines()[159 - 1]
+    from conftest import thesis_lines
+    line = thesis_lines()[159 - 1]
     assert "32.2 ft/sec" in line, line
