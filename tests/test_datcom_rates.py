@@ -20,7 +20,7 @@ import pytest
 
 from pyanalysis.datcom import rates as R
 
-from conftest import thesis_lines
+from conftest import quotes_off_their_lines, thesis_lines
 
 OUT = Path(__file__).resolve().parent / "data" / "datcom" / "datcom.out"
 OUT_QUOTES = {  # WING ALONE, M 0.2 (datcom.out lines), per deg
@@ -44,12 +44,10 @@ PER_RAD = 180.0 / math.pi
 def test_thesis_and_output_quotes_are_on_their_lines():
     """Every line of the thesis and of the stored Digital Datcom output this file types a number
     from holds it (whitespace-normalised); lines 204-229 are the WING ALONE configuration's."""
-    norm = lambda s: " ".join(s.split())  # noqa: E731
     out = OUT.read_text().splitlines()
-    assert not {n: out[n - 1] for n, q in OUT_QUOTES.items() if norm(q) not in norm(out[n - 1])}
+    assert not quotes_off_their_lines(out, OUT_QUOTES)
     assert "WING ALONE CONFIGURATION" in out[196] and "WING ALONE CONFIGURATION" in out[214]
-    lines = thesis_lines()
-    bad = {n: lines[n - 1][:100] for n, q in THESIS_QUOTES.items() if norm(q) not in norm(lines[n - 1])}
+    bad = quotes_off_their_lines(thesis_lines(), THESIS_QUOTES)
     assert not bad, bad
 
 
