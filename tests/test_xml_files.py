@@ -165,3 +165,17 @@ def test_hover_script_uses_the_current_trim(hover):
     assert 50.0 + 50.0 * typed["throttle-cmd-norm"] == pytest.approx(hover.controls["rpm_pct"], abs=1e-4)
     assert typed["nozzle-cmd-deg"] == pytest.approx(hover.controls["nozzle_deg"], abs=1e-3)
     assert typed["stick-cmd-in"] == pytest.approx(hover.controls["stick_in"], abs=1e-4)
+
+
+def test_the_scripts_start_stick_is_the_rcs_neutral_of_the_thesis():
+    """scripts/accel_transition.xml starts the stick at -1.4 in (transition/stick-start-in, and
+    the fcs/stick-cmd-in its <run> sets before the initial condition): the zero of Sec. III's
+    M_R = (l_s + 1.4) C_2 (thesis line 512; App. B's MR=-(LS+1.4)*C7, line 2015), so the
+    hold starts from the stick that demands no puffer moment."""
+    from conftest import thesis_lines
+    text = (SCRIPTS / "accel_transition.xml").read_text()
+    typed = {name: float(v) for v, name in re.findall(r'<property value="([-\d.]+)">(transition/stick-start-in|'
+                                                      r'fcs/stick-cmd-in)</property>', text)}
+    assert typed == {"transition/stick-start-in": -1.4, "fcs/stick-cmd-in": -1.4}
+    lines = thesis_lines()
+    assert "(\\ell_s + 1.4)C_2" in lines[512 - 1] and "MR=- (LS+1.4)*C7" in lines[2015 - 1]
