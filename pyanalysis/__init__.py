@@ -50,10 +50,10 @@ _PUBLIC = {
     "ModelError": "errors", "TrimError": "errors",
     "trim": "fdm.trim", "linearize": "fdm.linearize", "control_derivatives": "fdm.linearize",
     "fly_accelerating": "comparison", "fly_steady": "comparison",
-    "accelerating": "thesis.transitions", "nonaccelerating": "thesis.transitions", "in_form": "thesis.transitions",
+    "accelerating": "thesis.transition_programs", "nonaccelerating": "thesis.transition_programs", "in_form": "thesis.transition_programs",
     "FORMS": "thesis.forms",
     "closed_form_derivatives": ("thesis.closed_form", "derivatives"),
-    "load_table1": "thesis.table1",
+    "load_table1": "thesis.hawker_siddeley",
 }
 
 __all__ = sorted(_PUBLIC)

@@ -12,7 +12,7 @@ import pytest
 
 from conftest import REPO_ROOT, exit_code
 from pyanalysis.cli import accel_transition
-from pyanalysis.fdm.transitions import minimum_rate_dps, script_end_s
+from pyanalysis.fdm.transition_flights import minimum_rate_dps, script_end_s
 
 
 def test_slow_rate_is_refused_first_with_its_limit(capsys):

@@ -22,8 +22,8 @@ PROG = "validate_table1.py"
 
 @pytest.fixture(autouse=True)
 def no_work(monkeypatch):
-    """validation_results raises if reached (the tool imports it from pyanalysis.comparison.validation)."""
-    import pyanalysis.comparison.validation as validation
+    """validation_results raises if reached (the tool imports it from pyanalysis.comparison.validation_results)."""
+    import pyanalysis.comparison.validation_results as validation
 
     def refuse(*a, **k):
         raise AssertionError("validate_table1.main went past its argument checks")

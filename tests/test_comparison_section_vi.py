@@ -71,7 +71,7 @@ def test_thesis_quotes_are_on_their_lines():
 
 @pytest.fixture(scope="module")
 def acc(data):
-    from pyanalysis.thesis.transitions import accelerating
+    from pyanalysis.thesis.transition_programs import accelerating
     return accelerating(data)
 
 
@@ -215,7 +215,7 @@ def test_nonaccelerating_rows_in_every_variant(data):
 def test_bookkeeping_columns_are_the_rows_of_each_set(data, acc):
     """Bookkeeping: ``section_vi_columns`` with a port given is ``section_vi_rows`` of that data
     set and form, column by column."""
-    from pyanalysis.thesis.transitions import nonaccelerating
+    from pyanalysis.thesis.transition_programs import nonaccelerating
     ports = {"accelerating": acc, "nonaccelerating": nonaccelerating(data)}
     cols = S.section_vi_columns([("a", data, "derived"), ("b", data, "fortran")], {id(data): ports})
     assert cols[0] == S.section_vi_rows(data, points=ports)

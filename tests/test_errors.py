@@ -20,7 +20,7 @@ def test_the_hierarchy():
 
 
 def test_a_bad_argument_is_a_value_error(data):
-    from pyanalysis.thesis.transitions import accelerating
+    from pyanalysis.thesis.transition_programs import accelerating
     with pytest.raises(ValueError, match="nozzle rate must be positive"):
         accelerating(data, rate_dps=-1.0)
     with pytest.raises(ValueError, match="unknown data set"):

@@ -13,7 +13,7 @@ section). FGLinearization (states Vt, Alpha, Theta, Q, Beta, Phi, P, Psi, R, Lat
 Alt; ``pyanalysis.fdm.fglinearization`` describes it) differentiates JSBSim's accelerations
 with JSBSim's own kinematics and gravity; the project's lateral model takes central
 differences of the forces only and writes the kinematics and gravity out
-(:mod:`pyanalysis.fdm.lateral`). The (Beta, P, R, Phi) block of FGLinearization's A is a
+(:mod:`pyanalysis.fdm.lateral_linearize`). The (Beta, P, R, Phi) block of FGLinearization's A is a
 diagonal rescaling of the (v, p, r, phi) model (v = V cos(beta) d beta at beta = 0), so the
 eigenvalues must agree. Compared at the level trims of the longitudinal cross-check (an
 equilibrium: along the accelerating transition FGLinearization's beta_dot also carries
@@ -44,7 +44,7 @@ from pyanalysis.fdm.fglinearization import (
     jsbsim_longitudinal_A,
     va_to_body_jacobian,
 )
-from pyanalysis.fdm.lateral import lateral_derivatives, lateral_modes
+from pyanalysis.fdm.lateral_linearize import lateral_derivatives, lateral_modes
 from pyanalysis.model import FlightState, apply_state, load_fdm
 from pyanalysis.errors import TrimError
 from pyanalysis.fdm.trim import control_limits, level_trim, trim_residuals
@@ -430,7 +430,7 @@ def test_fglinearization_elevator_is_the_stick(lfdm, lins, trims, V):
     assert min(-lo, hi) * (1 - 1e-3) <= scale <= max(-lo, hi) * (1 + 1e-3)
 
 
-# --- the lateral roots against FGLinearization (pyanalysis.fdm.lateral) -----------
+# --- the lateral roots against FGLinearization (pyanalysis.fdm.lateral_linearize) -----------
 
 
 LATERAL = ("Beta", "P", "R", "Phi")
@@ -450,7 +450,7 @@ SMALL_ROOT = 0.05
 """Roots under this fraction of the largest (the near-neutral spiral) are held to 3 % of it, not of
 themselves: the spiral is the quartic's small root, E/D, a difference of products of the
 derivatives that set the other roots, so the per-mille differences of the two linearizations'
-entries (their steps: FGLinearization's fixed absolute ones, ours pyanalysis.fdm.lateral's)
+entries (their steps: FGLinearization's fixed absolute ones, ours pyanalysis.fdm.lateral_linearize's)
 move it by a per-mille of the spectrum, not of itself (at 100 kt, 0.0006 1/s on a spiral of
 0.007 1/s, the largest root 1.4 1/s)."""
 
@@ -476,9 +476,9 @@ def test_lateral_roots_equal_fglinearization_along_the_nonaccelerating_transitio
     3 % argued above (the issue's cross-check at every point; along the accelerating
     transition the reference flight's acceleration enters FGLinearization's beta_dot). A slow
     root's relative error means little: each root within 3 % of its magnitude plus the
-    model's neutral threshold (1e-3 1/s, pyanalysis.fdm.lateral.NEUTRAL_PER_SEC; the spiral
+    model's neutral threshold (1e-3 1/s, pyanalysis.fdm.lateral_linearize.NEUTRAL_PER_SEC; the spiral
     differs by 5e-4 1/s at 41 kt, 11 % of itself, from what FGLinearization holds fixed)."""
-    from pyanalysis.fdm.lateral import NEUTRAL_PER_SEC
+    from pyanalysis.fdm.lateral_linearize import NEUTRAL_PER_SEC
     checked = 0
     for p in steady.points:
         if p.V_kts <= 30.0:

@@ -20,7 +20,7 @@ def test_the_fit_reads_nothing_held_out():
     objective through the code; the targets' numbers are their quotes' (next test)."""
     import ast
     pkg = Path(fitmod.__file__).parent
-    banned_modules = {"table1", "pyanalysis.thesis.table1"}
+    banned_modules = {"hawker_siddeley", "closed_form_at_table1", "pyanalysis.thesis.hawker_siddeley"}
     banned_names = {"load_table1", "nonaccelerating", "hawker_siddeley", "table1_hawker_siddeley"}
     for path in sorted(pkg.glob("*.py")):
         tree = ast.parse(path.read_text())

@@ -11,7 +11,7 @@ import pytest
 
 from conftest import REPO_ROOT
 from pyanalysis.identification.targets import TARGETS, end_point
-from pyanalysis.thesis.transitions import accelerating
+from pyanalysis.thesis.transition_programs import accelerating
 
 
 THESIS = REPO_ROOT.parent / "shared" / "thesis" / "GAM-AE-68-11-winters-1968.txt"

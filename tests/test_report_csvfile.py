@@ -33,10 +33,10 @@ def test_no_output_column_is_a_pandas_attribute():
     ``d[d.axes == "body_ac"]`` compared pandas' axes list and returned an empty frame without
     error. No column any tool writes may shadow one (they are now `frame`, `mode_name`)."""
     import pandas as pd
-    from pyanalysis.fdm.lateral import LATERAL_UNITS
-    from pyanalysis.fdm.transitions import TIMESERIES_UNITS
+    from pyanalysis.fdm.lateral_linearize import LATERAL_UNITS
+    from pyanalysis.fdm.transition_flights import TIMESERIES_UNITS
     from pyanalysis.report.export import CONTROL_UNITS, HQ_UNITS, ROOT_UNITS, UNITS
-    from pyanalysis.report.lateral import LATERAL_DERIVATIVE_UNITS, LATERAL_ROOT_UNITS
+    from pyanalysis.report.lateral_tables import LATERAL_DERIVATIVE_UNITS, LATERAL_ROOT_UNITS
     attributes = set(dir(pd.DataFrame))
     for units in (LATERAL_UNITS, TIMESERIES_UNITS, CONTROL_UNITS, HQ_UNITS, ROOT_UNITS, UNITS,
                   LATERAL_DERIVATIVE_UNITS, LATERAL_ROOT_UNITS):

@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from pyanalysis.report.lateral import LATERAL_ROOT_UNITS
+from pyanalysis.report.lateral_tables import LATERAL_ROOT_UNITS
 from pyanalysis.report.lateral_figures import lateral_roots_figure
 
 

@@ -1,6 +1,6 @@
 """pyanalysis.report.lateral_validation: the lateral-directional section of docs/validation.md.
 
-The section formats what it is given (:func:`pyanalysis.comparison.lateral.lateral_results`'s
+The section formats what it is given (:func:`pyanalysis.comparison.lateral_checks.lateral_results`'s
 dict): here it is given made-up results, and the Markdown is checked against the numbers worked
 out from them by hand (the time to double ln 2 / sigma, the period 2 pi / omega, the share of N_v
 left to the intake and wing, the table's rows and its noise rule), the verdict on Fisher's remark

@@ -382,7 +382,7 @@ def test_importing_the_figures_leaves_the_users_backend_alone():
     import os
     import subprocess
     import sys
-    code = ("import matplotlib; matplotlib.use('svg'); import pyanalysis.report.plots, pyanalysis.report.lateral, "
+    code = ("import matplotlib; matplotlib.use('svg'); import pyanalysis.report.plots, pyanalysis.report.lateral_tables, "
             "pyanalysis.studies.figures; print(matplotlib.get_backend())")
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60)

@@ -3,7 +3,7 @@ derivatives, and JSBSim's linearization along the flown transition (the last sec
 
 Conditions of the closed form: each Table I row's speed and angle of attack, the nozzle
 angle of the accelerating transition (Appendix B port) at that speed, the moment-
-balancing stick (pyanalysis.report.validation.closed_form_at_table1). The aircraft
+balancing stick (pyanalysis.report.validation_tables.closed_form_at_table1). The aircraft
 data are the JSBSim model's; none was fitted to Table I.
 
 Tolerances (the issue's target, and why it is that size):
@@ -22,7 +22,7 @@ Tolerances (the issue's target, and why it is that size):
 import numpy as np
 import pytest
 
-from pyanalysis.comparison.table1 import closed_form_at_table1, load_table1
+from pyanalysis.comparison.closed_form_at_table1 import closed_form_at_table1, load_table1
 
 
 TABLE = load_table1()
@@ -129,7 +129,7 @@ _HS_MISSES = {("Xu", 50): _XU, ("Xu", 75): _XU, ("Xu", 100): _XU, ("Xu", 200): _
 
 
 def _hs_cases():
-    from pyanalysis.thesis.table1 import table1_speeds_kts
+    from pyanalysis.thesis.hawker_siddeley import table1_speeds_kts
     for name in _HS_TOL:
         for v in table1_speeds_kts():
             key = (name, int(v))
@@ -139,7 +139,7 @@ def _hs_cases():
 
 @pytest.mark.parametrize("name,V", list(_hs_cases()))
 def test_jsbsim_against_hawker_siddeley(accelerating, name, V):
-    from pyanalysis.thesis.table1 import load_table1
+    from pyanalysis.thesis.hawker_siddeley import load_table1
     t = load_table1()
     hs = float(t.loc[t.V_kts == V, _HS_COLUMN[name]].iloc[0])
     p = next(p for p in accelerating.points if p.target_kts == V)
@@ -151,7 +151,7 @@ def test_jsbsim_against_hawker_siddeley(accelerating, name, V):
 def test_jsbsim_signs_and_trends_of_table1(accelerating):
     """As Table I and Sec. VI: X_u, Z_w, M_q negative and growing in magnitude with speed over
     the Table I rows; M_u positive at every row (Sec. VI: "M_u remains positive at all times")."""
-    from pyanalysis.thesis.table1 import table1_speeds_kts
+    from pyanalysis.thesis.hawker_siddeley import table1_speeds_kts
     rows = [next(p for p in accelerating.points if p.target_kts == v).derivs[("jsbsim", "body_ac")]
             for v in table1_speeds_kts()]
     for name in ("Xu", "Zw", "Mq"):

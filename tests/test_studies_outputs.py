@@ -132,7 +132,7 @@ def test_track_of_the_thesis_port_and_its_worst_root(data):
     Section V equations at that point's derivatives about the CG (numpy, 1e-8 of the largest root:
     two eigen-solutions of the same 4x4 matrix), and the worst time to double over the transition
     is ln 2 over the largest real part among them (1e-9)."""
-    from pyanalysis.thesis.transitions import accelerating
+    from pyanalysis.thesis.transition_programs import accelerating
     pts = accelerating(data)
     tr = O.track_of(pts, "closed_form")
     assert [t.V_kts for t in tr] == [p.V_kts for p in pts]

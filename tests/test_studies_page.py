@@ -1,7 +1,7 @@
 """pyanalysis.studies.page: docs/studies.md, the two example studies, their figures and their claims.
 
 :func:`write_page` runs both example studies and writes the page; the slow test runs it on a
-copy of ``studies/`` with the sample counts cut (Saltelli N = 8, a 3 x 3 map, 8 Latin-hypercube
+copy of ``study_files/`` with the sample counts cut (Saltelli N = 8, a 3 x 3 map, 8 Latin-hypercube
 samples; everything else as committed) in a temporary root, and checks the page against what it
 says it is made of: every number read from the studies' tables (read here independently with
 pandas from ``table.csv``), the thesis's recommendation quoted as the thesis words it (thesis line
@@ -38,8 +38,8 @@ def test_the_recommendation_is_the_thesis_s_words():
 
 
 def test_the_examples_are_the_committed_study_files():
-    """``EXAMPLES`` names the study files of ``studies/``, which parse (bookkeeping)."""
-    assert sorted(P.EXAMPLES) == sorted(p.stem for p in (REPO_ROOT / "studies").glob("*.toml"))
+    """``EXAMPLES`` names the study files of ``study_files/``, which parse (bookkeeping)."""
+    assert sorted(P.EXAMPLES) == sorted(p.stem for p in (REPO_ROOT / "study_files").glob("*.toml"))
 
 
 def test_the_inputs_table_gives_each_range_and_unit():
@@ -98,14 +98,14 @@ def test_a_claim_fails_when_its_numbers_say_so(change, broken):
 
 
 def _small_copy(root: Path) -> None:
-    (root / "studies").mkdir(parents=True)
+    (root / "study_files").mkdir(parents=True)
     for name, subs in (("thesis_recommendation", ((r"samples = 512", "samples = 8"), (r"points = 11", "points = 3"))),
                        ("estimated_inputs_uncertainty", ((r"samples = 512", "samples = 8"),))):
-        text = (REPO_ROOT / "studies" / f"{name}.toml").read_text()
+        text = (REPO_ROOT / "study_files" / f"{name}.toml").read_text()
         for a, b in subs:
             text, n = re.subn(a, b, text)
             assert n == 1, (name, a)
-        (root / "studies" / f"{name}.toml").write_text(text)
+        (root / "study_files" / f"{name}.toml").write_text(text)
     (root / "docs" / "figures").mkdir(parents=True)
 
 

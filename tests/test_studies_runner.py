@@ -107,9 +107,9 @@ def test_limit_stops_and_the_rerun_evaluates_only_the_rest(tmp_path):
 
 def test_bookkeeping_one_input_grid_reproduces_the_thesis_port(tmp_path, data):
     """A 1-input grid over the CG station gives, at each value, the outputs of
-    pyanalysis.thesis.transitions.accelerating on the aircraft with that CG (the same
+    pyanalysis.thesis.transition_programs.accelerating on the aircraft with that CG (the same
     program called twice: bookkeeping of the catalogue and the interpolation)."""
-    from pyanalysis.thesis.transitions import accelerating
+    from pyanalysis.thesis.transition_programs import accelerating
     values = [data.x_cg_in - 5.0, data.x_cg_in, data.x_cg_in + 5.0]
     study = parse_study(f"""
 [study]
@@ -137,7 +137,7 @@ def test_bookkeeping_form_reaches_the_thesis_port(tmp_path, data):
     """``form = "fortran"`` evaluates the Appendix B port in that form (the same program, called
     twice: bookkeeping of the option's path); the default study's hash is unchanged by the
     option (a study written before forms resumes)."""
-    from pyanalysis.thesis.transitions import accelerating
+    from pyanalysis.thesis.transition_programs import accelerating
     text = """
 [study]
 sampling = "grid"

@@ -7,7 +7,7 @@ from pyanalysis.studies.spec import StudyFileError, load_study
 
 
 def test_the_example_studies_parse():
-    for f in (REPO_ROOT / "studies").glob("*.toml"):
+    for f in (REPO_ROOT / "study_files").glob("*.toml"):
         s = load_study(f)
         assert s.outputs and s.inputs
 

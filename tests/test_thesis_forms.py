@@ -27,7 +27,7 @@ import pytest
 from pyanalysis.thesis.closed_form import derivatives_from_model
 from pyanalysis.thesis.forces import evaluate
 from pyanalysis.thesis.forms import ERRATA, FORMS, section_iv_derivatives
-from pyanalysis.thesis.transitions import accelerating, in_form, isa_density, nonaccelerating
+from pyanalysis.thesis.transition_programs import accelerating, in_form, isa_density, nonaccelerating
 
 REPO = Path(__file__).resolve().parents[1]
 RTOL = 1e-9

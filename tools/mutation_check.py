@@ -81,9 +81,9 @@ STORED_COPY_TESTS = (
      "tests/test_xml_files.py: scripts/hover.xml's typed trim against the model's trim now"),
     # regression bounds: today's outputs within a band, named so; any model change may move them
     ("test_longitudinal_derivatives_unchanged_by_the_lateral_model_regression_bound",
-     "tests/test_fdm_lateral.py: a regression bound"),
+     "tests/test_fdm_lateral_linearize.py: a regression bound"),
     ("test_known_misses_regression_bound", "tests/test_source_table1.py: a regression bound"),
-    ("test_hover_times_to_double_regression_bound", "tests/test_thesis_transitions.py: a regression bound"),
+    ("test_hover_times_to_double_regression_bound", "tests/test_thesis_transition_programs.py: a regression bound"),
 )
 PIN_TEST_FILE = "tests/test_source_thesis_inputs.py"
 

@@ -29,7 +29,7 @@ def summary(tr, derivs, roots) -> str:
 
     Parameters
     ----------
-    tr : pyanalysis.fdm.transitions.Transition
+    tr : pyanalysis.fdm.transition_flights.Transition
     derivs, roots : pandas.DataFrame
         derivatives.csv and roots.csv.
     """
@@ -48,7 +48,7 @@ def summary(tr, derivs, roots) -> str:
     if len(fg):
         from itertools import permutations
 
-        from ..fdm.lateral import NEUTRAL_PER_SEC
+        from ..fdm.lateral_linearize import NEUTRAL_PER_SEC
 
         def lam(r, point):
             rows = r[(r.point == point) & (r.plane == "longitudinal")] if "plane" in r else r[r.point == point]
@@ -95,7 +95,7 @@ def summary(tr, derivs, roots) -> str:
 
 def parser() -> OneLineParser:
     """The command's argument parser (its limits read from the model's XML)."""
-    from ..fdm.transitions import minimum_rate_dps
+    from ..fdm.transition_flights import minimum_rate_dps
     from ..model import nozzle_range_deg
 
     lo, hi = nozzle_range_deg()
@@ -133,7 +133,7 @@ def main(argv=None) -> int:
     argv : list of str, optional
         Arguments (default ``sys.argv[1:]``).
     """
-    from ..fdm.transitions import TransitionInputError, check_transition
+    from ..fdm.transition_flights import TransitionInputError, check_transition
 
     ap = parser()
     args = ap.parse_args(argv)
@@ -166,11 +166,11 @@ def main(argv=None) -> int:
         import pandas  # noqa: F401
         from ..fdm.envelope import envelope_warnings  # noqa: F401
         from ..handling import levels  # noqa: F401
-        from ..report import export, lateral, run_report  # noqa: F401
+        from ..report import export, lateral_tables, run_report  # noqa: F401
         from ..model import load_fdm
         fdm = load_fdm(args.root, dataset=args.dataset)  # the SAS gains' and the envelope check's, while waiting
         if args.figures:  # matplotlib's import, about as long as the flight, inherited by the forked writer
-            from ..report import lateral, plots  # noqa: F401,F811
+            from ..report import lateral_figures, plots  # noqa: F401
         tr = wait()
     import gc
     collecting = gc.isenabled()
@@ -189,11 +189,11 @@ def _write_flight(args, out, tr, ds: str) -> None:
     handling tables: timeseries.csv, control_derivatives.csv, derivatives_nondimensional.csv,
     mode_shapes.csv, the lateral tables and, with ``--figures``, the time history and the
     lateral roots. :func:`_write` runs this in a second process beside its own tables."""
-    from ..fdm.transitions import TIMESERIES_UNITS
+    from ..fdm.transition_flights import TIMESERIES_UNITS
     from ..model import aircraft_data, load_fdm
     from ..report.export import (CONTROL_UNITS, MODE_SHAPE_UNITS, NONDIMENSIONAL_UNITS, control_table,
                                  mode_shape_table, nondimensional_table, write_csv)
-    from ..report.lateral import lateral_root_table, write_lateral
+    from ..report.lateral_tables import lateral_root_table, write_lateral
 
     write_csv(tr.timeseries, out / "timeseries.csv", TIMESERIES_UNITS, f"{ds} accelerating transition in JSBSim")
     write_csv(control_table(tr.points), out / "control_derivatives.csv", CONTROL_UNITS,

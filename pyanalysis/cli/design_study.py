@@ -4,7 +4,7 @@ Reads a study file (TOML, :mod:`pyanalysis.studies.spec`), runs its samples on
 the local process pool (every core) or on a Dask cluster (``--scheduler`` or
 the environment variable ``P1127_DASK_SCHEDULER``), into a resumable store in
 ``--out`` (rerun to finish an interrupted study), and draws its figures.
-``--page`` runs the two example studies of ``studies/`` and regenerates
+``--page`` runs the two example studies of ``study_files/`` and regenerates
 ``docs/studies.md`` and its figures.
 """
 
@@ -38,7 +38,7 @@ def parser() -> OneLineParser:
     """The command's argument parser."""
     ap = OneLineParser(prog=PROG, description="Run a design or uncertainty study (a TOML study file) over the "
                                               "P.1127's transition: a table with units, figures, resumable.")
-    ap.add_argument("study", nargs="?", type=path_arg("study"), help="study file (studies/*.toml)")
+    ap.add_argument("study", nargs="?", type=path_arg("study"), help="study file (study_files/*.toml)")
     ap.add_argument("--out", type=path_arg("--out"), default=None,
                     help="output folder, the study's store: rerun with the same folder to resume "
                          "(default out/studies/<name>)")
@@ -56,7 +56,7 @@ def parser() -> OneLineParser:
     root_option(ap, refused=ROOT_REFUSED)
     ap.add_argument("--quiet", action="store_true", help="no progress bar")
     ap.add_argument("--page", action="store_true",
-                    help="run (or resume) the example studies of studies/ into out/studies/ and regenerate "
+                    help="run (or resume) the example studies of study_files/ into out/studies/ and regenerate "
                          "docs/studies.md with its figures in docs/figures/")
     return ap
 
@@ -91,9 +91,9 @@ def main(argv=None) -> int:
             ap.error("--page runs the example studies as shipped: give no study file, --samples or --limit")
         from ..studies.page import EXAMPLES, write_page
         root = Path(__file__).resolve().parents[2]
-        missing = [n for n in EXAMPLES if not (root / "studies" / f"{n}.toml").is_file()]
+        missing = [n for n in EXAMPLES if not (root / "study_files" / f"{n}.toml").is_file()]
         if missing or not (root / "docs").is_dir():
-            ap.error(f"--page needs the repository checkout (studies/{missing[0] if missing else ''}.toml and docs/ "
+            ap.error(f"--page needs the repository checkout (study_files/{missing[0] if missing else ''}.toml and docs/ "
                      f"under {root}); run it from the checkout's scripts/design_study.py")
         try:
             lines = write_page(root, scheduler=scheduler, workers=args.workers, progress=not args.quiet)

@@ -1,7 +1,7 @@
 """``export_derivatives.py``: the thesis's closed-form derivatives and roots along a transition, as CSV.
 
 The thesis's own transition programs (Apps. B and C, ported onto the model's
-data, :mod:`pyanalysis.thesis.transitions`), not the FDM.
+data, :mod:`pyanalysis.thesis.transition_programs`), not the FDM.
 """
 
 from __future__ import annotations
@@ -49,7 +49,7 @@ def main(argv=None) -> int:
         ap.error(f"{', '.join(given)} appl{'ies' if len(given) == 1 else 'y'} to the "
                  f"{'nonaccelerating' if args.transition == 'accelerating' else 'accelerating'} transition only, "
                  f"not the {args.transition} one")
-    from ..fdm.transitions import DV_RANGE_FPS, MAXIMUM_RATE_DPS, minimum_rate_dps
+    from ..fdm.transition_flights import DV_RANGE_FPS, MAXIMUM_RATE_DPS, minimum_rate_dps
     limits = {"--dt": (args.dt, DT_RANGE_S, "s"), "--rate": (args.rate, (minimum_rate_dps(root=args.root), MAXIMUM_RATE_DPS), "deg/s"),
               "--dv": (args.dv, DV_RANGE_FPS, "ft/s")}
     for option, (value, (lo, hi), unit) in limits.items():
@@ -68,7 +68,7 @@ def main(argv=None) -> int:
 
     from ..model import aircraft_data, load_fdm
     from ..report.export import ROOT_UNITS, UNITS, derivative_table, root_table, with_form, write_csv
-    from ..thesis.transitions import accelerating, nonaccelerating
+    from ..thesis.transition_programs import accelerating, nonaccelerating
 
     d = aircraft_data(load_fdm(args.root, dataset=args.dataset))  # its root's tables too (AircraftData.root)
     pts = (accelerating if args.transition == "accelerating" else nonaccelerating)(d, **kwargs)
@@ -80,7 +80,7 @@ def main(argv=None) -> int:
     write_csv(derivative_table(pts), args.out, with_form(UNITS, args.form), title)
     import sys
     from ..fdm.envelope import speed_warning
-    from ..thesis.transitions import end_warning
+    from ..thesis.transition_programs import end_warning
     for warning in (speed_warning(max(p.V_kts for p in pts)) if pts else None, end_warning(pts, d)):
         if warning:
             print(f"{PROG}: warning: {warning}", file=sys.stderr)

@@ -166,7 +166,7 @@ def _flights(speeds, amplitude: dict, progress, root=None) -> tuple:
         (speed, input) -> ``doublet_response``'s (t, u, x); None if :func:`_refusal` refuses.
     """
     from ..fdm.responses import doublet_response
-    from ..fdm.transitions import fly_accelerating
+    from ..fdm.transition_flights import fly_accelerating
     from ..model import load_fdm
 
     tr = fly_accelerating(fglin_above_kts=None, also_at_kts=tuple(speeds), progress=progress, root=root)

@@ -24,7 +24,7 @@ def flown_metrics(hold, sas, root=None) -> dict:
 
     Parameters
     ----------
-    hold, sas : pyanalysis.fdm.transitions.Transition
+    hold, sas : pyanalysis.fdm.transition_flights.Transition
         The accelerating transition at 3.5 deg/s with the attitude hold and with the SAS.
     root : path, optional
         The JSBSim root flown (``--root``); default the package's model.

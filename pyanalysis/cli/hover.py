@@ -25,7 +25,7 @@ COLUMNS = {
 
 DEPARTURE_ATTITUDE_DEG = 20.0
 """How far [deg] the attitude may leave the held 6 deg before the hover counts as departed
-(as the flown transition's, :data:`pyanalysis.fdm.transitions.DEPARTURE_ATTITUDE_DEG`)."""
+(as the flown transition's, :data:`pyanalysis.fdm.transition_flights.DEPARTURE_ATTITUDE_DEG`)."""
 
 
 def hover_departure(row: dict) -> str | None:

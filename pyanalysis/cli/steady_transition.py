@@ -26,7 +26,7 @@ def main(argv=None) -> int:
     argv : list of str, optional
         Arguments (default ``sys.argv[1:]``).
     """
-    from ..fdm.transitions import DV_RANGE_FPS
+    from ..fdm.transition_flights import DV_RANGE_FPS
     from ..model import declared
 
     dv_lo, dv_hi = DV_RANGE_FPS
@@ -57,7 +57,7 @@ def main(argv=None) -> int:
 
     import pandas as pd
 
-    from ..fdm.transitions import TIMESERIES_UNITS
+    from ..fdm.transition_flights import TIMESERIES_UNITS
     from .progress import Progress
     from ..comparison import fly_steady
     from ..units import KTS_TO_FPS
@@ -92,7 +92,7 @@ def main(argv=None) -> int:
                   out / "derivatives_nondimensional.csv", NONDIMENSIONAL_UNITS,
                   f"P.1127 ({args.dataset} data set) nonaccelerating transition: the derivatives as coefficient derivatives")
         write_csv(root_table(tr.points, lateral=True), out / "roots.csv", ROOT_UNITS, f"P.1127 ({args.dataset} data set) nonaccelerating transition: roots about the CG")
-        from ..report.lateral import lateral_root_table, write_lateral
+        from ..report.lateral_tables import lateral_root_table, write_lateral
         write_lateral(tr.points, out, f"P.1127 ({args.dataset} data set) nonaccelerating transition")
         from ..report.linear_models import write_linear_models
         write_linear_models(tr.points, out, f"P.1127 ({args.dataset} data set) nonaccelerating transition")

@@ -38,7 +38,7 @@ def main(argv=None, default_out: Path | None = None) -> int:
         ap.error(f"--out {args.out}: is a folder, not a file")
     writable_folder(ap, "--out", args.out.parent if str(args.out.parent) else Path("."), file=args.out)
 
-    from ..comparison.validation import validation_results
+    from ..comparison.validation_results import validation_results
     from ..model import aircraft_data, load_fdm
     from ..report.validation_page import errata_block, page, readme_forms_block
 
@@ -91,7 +91,7 @@ def forms_transitions_figure(d, path: Path) -> Path:
     from ..comparison import fly_accelerating, fly_steady
     from ..report.plots import forms_figure
     from ..thesis.forms import FORMS
-    from ..thesis.transitions import accelerating, in_form, nonaccelerating
+    from ..thesis.transition_programs import accelerating, in_form, nonaccelerating
 
     def curve(points, Mw, roots):
         return (np.array([p.V_kts for p in points]), np.array([Mw(p) for p in points]),

@@ -3,14 +3,14 @@ the results side by side (the report package formats them; neither pipeline impo
 
 * :mod:`~pyanalysis.comparison.sources`: the FDM's points with the thesis's closed form at
   the same states (:func:`fly_accelerating`, :func:`fly_steady`);
-* :mod:`~pyanalysis.comparison.table1`: the closed form at Table I's rows;
+* :mod:`~pyanalysis.comparison.closed_form_at_table1`: the closed form at Table I's rows;
 * :mod:`~pyanalysis.comparison.sensitivity`: what each estimated input costs there;
 * :mod:`~pyanalysis.comparison.section_vi`: the thesis's Section VI stability statements
   beside this model's, in each form of the closed form;
-* :mod:`~pyanalysis.comparison.lateral`: the lateral-directional checks (flown in JSBSim);
+* :mod:`~pyanalysis.comparison.lateral_checks`: the lateral-directional checks (flown in JSBSim);
 * :mod:`~pyanalysis.comparison.digital_datcom`: every derivative Digital Datcom prints for the
   model's deck, beside the model's;
-* :mod:`~pyanalysis.comparison.validation`: everything ``docs/validation.md`` reports,
+* :mod:`~pyanalysis.comparison.validation_results`: everything ``docs/validation.md`` reports,
   computed once.
 
 Importing the package costs only :mod:`~pyanalysis.comparison.sources` (the main job

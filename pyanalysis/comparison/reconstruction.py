@@ -17,7 +17,7 @@ import numpy as np
 from ..identification.fit import Problem, bound_conflicts, cost_slices, identifiability, opposing_targets
 from ..identification.parameters import apply, independent_values, to_unit
 from .section_vi import section_vi_rows, worst_root
-from .table1 import closed_form_at_table1, load_table1
+from .closed_form_at_table1 import closed_form_at_table1, load_table1
 
 __all__ = ["NEAR_BOUND", "TABLE1_COMPARED", "fit_evaluation", "table1_rms", "compare_records", "cost_slices_at",
            "reconstruction_results"]
@@ -90,7 +90,7 @@ def table1_rms(cf, t1) -> dict:
     Parameters
     ----------
     cf : pandas.DataFrame
-        :func:`pyanalysis.comparison.table1.closed_form_at_table1`.
+        :func:`pyanalysis.comparison.closed_form_at_table1.closed_form_at_table1`.
     t1 : pandas.DataFrame
         Table I.
     """
@@ -118,7 +118,7 @@ def compare_records(d, stored, stored_fortran) -> list:
         ``non`` (the nonaccelerating Section VI rows, where -> text) and ``non_t2`` (the
         fastest time to double at 90-125 kt [s], inf if none is unstable).
     """
-    from ..thesis.transitions import in_form, nonaccelerating
+    from ..thesis.transition_programs import in_form, nonaccelerating
     t1 = load_table1()
     xs = {"independent": None, "reconstructed": stored["readings"]["fortran"]["x"],
           "reconstructed-fortran": stored_fortran["readings"]["fortran"]["x"]}

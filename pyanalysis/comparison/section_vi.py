@@ -16,7 +16,7 @@ from dataclasses import replace
 import pandas as pd
 
 from ..model import AircraftData
-from ..thesis.transitions import accelerating
+from ..thesis.transition_programs import accelerating
 
 __all__ = ["worst_root", "section_vi_rows", "section_vi_columns", "EFFECT_COLUMNS", "form_effects",
            "nonaccelerating_form_rows", "form_variants", "mw_cg_near"]
@@ -43,7 +43,7 @@ def worst_root(points, lo_kts, hi_kts):
 
 def section_vi_rows(d: AircraftData, transitions=("accelerating", "nonaccelerating"), form: str = "derived",
                     points: dict | None = None, exact=()) -> list:
-    """The rows of :func:`pyanalysis.report.validation.section_vi_roots`: (where, the thesis's statement, this model's).
+    """The rows of :func:`pyanalysis.report.validation_tables.section_vi_roots`: (where, the thesis's statement, this model's).
 
     Parameters
     ----------
@@ -58,7 +58,7 @@ def section_vi_rows(d: AircraftData, transitions=("accelerating", "nonaccelerati
     exact : sequence of str
         Errata taken in the derived form (:func:`pyanalysis.thesis.forms.section_iv_derivatives`).
     """
-    from ..thesis.transitions import in_form, nonaccelerating
+    from ..thesis.transition_programs import in_form, nonaccelerating
     unknown = [t for t in transitions if t not in ("accelerating", "nonaccelerating")]
     if unknown:
         from ..errors import InputError
@@ -139,7 +139,7 @@ def section_vi_columns(sets, ports: dict | None = None) -> list:
     list of list
         One list of rows per set, in order.
     """
-    from ..thesis.transitions import nonaccelerating
+    from ..thesis.transition_programs import nonaccelerating
     cache, cols = dict(ports or {}), []
     for label, d, form in sets:
         key = id(d)
@@ -201,7 +201,7 @@ def form_effects(d: AircraftData, points=None) -> "pd.DataFrame":
         ``fortran, E<k> derived``), one column per :data:`EFFECT_COLUMNS` target name.
     """
     from ..identification.targets import TARGETS, evaluate_targets
-    from ..thesis.transitions import in_form
+    from ..thesis.transition_programs import in_form
     pts = accelerating(d) if points is None else points
     names = [t.name for t in TARGETS]
     idx = [names.index(c[0]) for c in EFFECT_COLUMNS]
@@ -230,7 +230,7 @@ def nonaccelerating_form_rows(d: AircraftData, points=None) -> list:
         (variant label, its rows): ``derived``, ``printed``, ``fortran``, then
         ``fortran, E<k> derived``.
     """
-    from ..thesis.transitions import nonaccelerating
+    from ..thesis.transition_programs import nonaccelerating
     pts = {"nonaccelerating": nonaccelerating(d) if points is None else points}
     variants = form_variants(skip=("E33",))
     return [(label, section_vi_rows(d, ("nonaccelerating",), form, pts, exact)) for label, form, exact in variants]

@@ -1,5 +1,5 @@
 """What the estimated inputs cost: the comparison with Table I
-(:func:`pyanalysis.comparison.table1.closed_form_at_table1`) re-evaluated with each estimate
+(:func:`pyanalysis.comparison.closed_form_at_table1.closed_form_at_table1`) re-evaluated with each estimate
 of ``docs/data-provenance.md`` at an end of its plausible range (:data:`ESTIMATES`).
 """
 
@@ -12,7 +12,7 @@ import pandas as pd
 
 from ..model import AircraftData, nozzles_from_hover_balance, with_pitch_radius_of_gyration
 from ..units import IN_PER_FT
-from .table1 import closed_form_at_table1
+from .closed_form_at_table1 import closed_form_at_table1
 
 __all__ = ["ESTIMATES", "APP_A_TAIL_SPAN_IN", "sensitivity"]
 

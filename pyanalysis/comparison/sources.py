@@ -46,26 +46,26 @@ SOURCES = {"closed_form": closed_form_source}
 
 
 def fly_accelerating(**kwargs):
-    """:func:`pyanalysis.fdm.transitions.fly_accelerating` with the thesis's closed form at
+    """:func:`pyanalysis.fdm.transition_flights.fly_accelerating` with the thesis's closed form at
     every point and Table I's speeds sampled too.
 
     Parameters
     ----------
     **kwargs
-        As :func:`pyanalysis.fdm.transitions.fly_accelerating` (not ``sources``, ``also_at_kts``).
+        As :func:`pyanalysis.fdm.transition_flights.fly_accelerating` (not ``sources``, ``also_at_kts``).
     """
-    from ..fdm.transitions import fly_accelerating as fly
-    from ..thesis.table1 import table1_speeds_kts
+    from ..fdm.transition_flights import fly_accelerating as fly
+    from ..thesis.hawker_siddeley import table1_speeds_kts
     return fly(sources=SOURCES, also_at_kts=table1_speeds_kts(), **kwargs)
 
 
 def fly_steady(**kwargs):
-    """:func:`pyanalysis.fdm.transitions.fly_steady` with the thesis's closed form at every point.
+    """:func:`pyanalysis.fdm.transition_flights.fly_steady` with the thesis's closed form at every point.
 
     Parameters
     ----------
     **kwargs
-        As :func:`pyanalysis.fdm.transitions.fly_steady` (not ``sources``).
+        As :func:`pyanalysis.fdm.transition_flights.fly_steady` (not ``sources``).
     """
-    from ..fdm.transitions import fly_steady as fly
+    from ..fdm.transition_flights import fly_steady as fly
     return fly(sources=SOURCES, **kwargs)

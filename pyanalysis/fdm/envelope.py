@@ -1,7 +1,7 @@
 """Where a flown transition leaves what its results can be read for, one line each.
 
 A transition that departs (attitude lost, into the ground, a non-finite state) is an error
-of the flight itself (:func:`pyanalysis.fdm.transitions.fly_states`). These are the milder
+of the flight itself (:func:`pyanalysis.fdm.transition_flights.fly_states`). These are the milder
 excursions a transition survives: faster than the model's data hold
 (:func:`speed_warning`), the stick on a stop, an end with the nozzles aft and the airfoils
 stalled (:func:`aft_end`): :func:`envelope_warnings` lists them for the tools to print.
@@ -45,7 +45,7 @@ it there exactly, and the controllers' commands move by far more than this in 0.
 def envelope_warnings(tr, fdm=None) -> list:
     """What a flown transition did beyond what its results can be read for: one line each.
 
-    The departures that end a flight (:func:`pyanalysis.fdm.transitions.fly_states`) are errors; these are the
+    The departures that end a flight (:func:`pyanalysis.fdm.transition_flights.fly_states`) are errors; these are the
     milder ones a transition survives, whose numbers a reader must not take at face
     value: faster than the data hold (:func:`speed_warning`); the stick on a stop (the
     pitch control ran out, so the attitude was not held); an end with the nozzles aft and

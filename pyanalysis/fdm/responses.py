@@ -14,7 +14,7 @@ The linear models (:mod:`pyanalysis.handling.statespace`) are the bare airframe:
 the controls held, no hold and no augmentation. The flights here are the same
 when the initial condition says so, and a transition's points do: their states
 are taken with ``attitude_hold`` and ``lateral_hold`` False
-(:func:`pyanalysis.fdm.transitions.fly_states`), and :func:`~pyanalysis.model.apply_state`
+(:func:`pyanalysis.fdm.transition_flights.fly_states`), and :func:`~pyanalysis.model.apply_state`
 writes ``ap/attitude-hold-engage`` and ``ap/lateral-hold-engage`` from them (0:
 the holds' stick and aileron outputs are multiplied by it, so zero); the SAS's
 ``sas/engage``, ``sas/lateral-engage`` and ``sas/vertical-engage`` are 0 as the
@@ -46,7 +46,7 @@ speed through the standard throttle)."""
 
 LATERAL_INPUT_PROPERTIES = {"aileron_norm": ("fcs/aileron-cmd-norm", float),
                             "rudder_norm": ("fcs/rudder-cmd-norm", float)}
-"""The JSBSim property each lateral input of :data:`~pyanalysis.fdm.lateral.LATERAL_CONTROLS`
+"""The JSBSim property each lateral input of :data:`~pyanalysis.fdm.lateral_linearize.LATERAL_CONTROLS`
 is commanded through (JSBSim's standard pilot inputs), as :data:`INPUT_PROPERTIES`."""
 
 DOUBLET_INPUTS = {"stick_in": "fcs/stick-pos-in", "aileron_norm": "fcs/lateral-stick-norm",

@@ -19,7 +19,7 @@ def flight_metrics(transition, theta_ref_deg: float = 6.0) -> dict:
 
     Parameters
     ----------
-    transition : pyanalysis.fdm.transitions.Transition
+    transition : pyanalysis.fdm.transition_flights.Transition
         Flown (its timeseries every 0.1 s).
     theta_ref_deg : float
         The held attitude [deg].

@@ -57,7 +57,7 @@ def longitudinal_closed_loop(point, fdm) -> np.ndarray:
 
     Parameters
     ----------
-    point : pyanalysis.fdm.transitions.SamplePoint
+    point : pyanalysis.fdm.transition_flights.SamplePoint
     fdm : jsbsim.FGFDMExec
         A loaded P.1127 (left at the point).
 
@@ -94,11 +94,11 @@ def lateral_closed_loop(point, fdm) -> np.ndarray:
 
     Parameters
     ----------
-    point : pyanalysis.fdm.transitions.SamplePoint
+    point : pyanalysis.fdm.transition_flights.SamplePoint
         With JSBSim's lateral derivatives and control matrix.
     fdm : jsbsim.FGFDMExec
     """
-    from ..fdm.lateral import lateral_matrix
+    from ..fdm.lateral_linearize import lateral_matrix
     from .lateral_sas import GAIN_PROPERTIES, closed_loop_matrix
     s = point.state
     th = math.radians(s.theta_deg)
@@ -114,7 +114,7 @@ def augmented_roots(transition, fdm) -> list:
 
     Parameters
     ----------
-    transition : pyanalysis.fdm.transitions.Transition
+    transition : pyanalysis.fdm.transition_flights.Transition
     fdm : jsbsim.FGFDMExec
 
     Returns
@@ -132,12 +132,12 @@ def lateral_levels_augmented(point, fdm, in_scope: bool) -> list:
 
     Parameters
     ----------
-    point : pyanalysis.fdm.transitions.SamplePoint
+    point : pyanalysis.fdm.transition_flights.SamplePoint
     fdm : jsbsim.FGFDMExec
     in_scope : bool
         At or above V_con.
     """
-    from ..fdm.lateral import classify_lateral
+    from ..fdm.lateral_linearize import classify_lateral
     from .criteria import assess_lateral
     A = lateral_closed_loop(point, fdm)
     named = classify_lateral(A, point.V_kts)
@@ -219,7 +219,7 @@ def hover_bandwidth(point, fdm) -> list:
 
     Parameters
     ----------
-    point : pyanalysis.fdm.transitions.SamplePoint
+    point : pyanalysis.fdm.transition_flights.SamplePoint
         The hover (JSBSim's derivatives, longitudinal and lateral).
     fdm : jsbsim.FGFDMExec
 
@@ -288,7 +288,7 @@ def summary(accelerating, nonaccelerating, fdm) -> tuple:
 
     Parameters
     ----------
-    accelerating, nonaccelerating : pyanalysis.fdm.transitions.Transition
+    accelerating, nonaccelerating : pyanalysis.fdm.transition_flights.Transition
         Flown and trimmed in JSBSim (the hover first in the accelerating one).
     fdm : jsbsim.FGFDMExec
 

@@ -322,7 +322,7 @@ def assess_lateral(roots, phi_beta_d: float, in_scope: bool) -> list:
     Parameters
     ----------
     roots : list of (complex, str)
-        The lateral roots [1/s] and their names (:func:`pyanalysis.fdm.lateral.classify_lateral`:
+        The lateral roots [1/s] and their names (:func:`pyanalysis.fdm.lateral_linearize.classify_lateral`:
         ``dutch_roll``, ``roll_spiral_oscillation``, ``roll_subsidence``, ``spiral``).
     phi_beta_d : float
         |phi/beta| of the Dutch roll's eigenvector (NaN without a Dutch roll).

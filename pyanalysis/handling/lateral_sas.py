@@ -13,7 +13,7 @@ so through the same ailerons, rudder and roll and yaw puffers as the pilot
   pedals, :data:`YAW_RATE_AUTHORITY_DPS` for full pedal), faded out between
   :data:`HEADING_HOLD_KTS`.
 
-The design (:func:`design`) is per axis on the linear models (:mod:`pyanalysis.fdm.lateral`): at
+The design (:func:`design`) is per axis on the linear models (:mod:`pyanalysis.fdm.lateral_linearize`): at
 each airspeed and nozzle angle of a grid the model's own control powers (L'_delta_a, N'_delta_r:
 puffers and surfaces) and damping (L'_p, N'_r) place the roll attitude loop at
 :data:`ROLL_POLES` and the heading loop at :data:`YAW_POLES`; the lateral acceleration feedback
@@ -122,9 +122,9 @@ def axis_gains(ld, B: np.ndarray, theta0_rad: float, V_kts: float, floor: tuple 
     Parameters
     ----------
     ld : LateralDerivatives
-        The point's (:func:`pyanalysis.fdm.lateral.lateral_derivatives`).
+        The point's (:func:`pyanalysis.fdm.lateral_linearize.lateral_derivatives`).
     B : numpy.ndarray
-        (4, 2) its control matrix (:func:`pyanalysis.fdm.lateral.lateral_control_matrix`), per
+        (4, 2) its control matrix (:func:`pyanalysis.fdm.lateral_linearize.lateral_control_matrix`), per
         unit stick and pedal.
     theta0_rad : float
         The attitude.
@@ -177,7 +177,7 @@ def design(fdm) -> LateralSchedule:
     -------
     LateralSchedule
     """
-    from ..fdm.lateral import lateral_control_matrix, lateral_derivatives
+    from ..fdm.lateral_linearize import lateral_control_matrix, lateral_derivatives
     fdm["sas/lateral-engage"] = 0.0
     hover = lateral_control_matrix(fdm, _grid_state(0.0, GRID_NOZZLE_DEG[-1]))
     floor = (POWER_FLOOR * hover[1, 0], POWER_FLOOR * hover[2, 1])
@@ -227,7 +227,7 @@ def closed_loop_matrix(A: np.ndarray, B: np.ndarray, gains: dict, theta0_rad: fl
     Parameters
     ----------
     A : numpy.ndarray
-        (4, 4) open loop, states (v, p, r, phi) (:func:`pyanalysis.fdm.lateral.lateral_matrix`).
+        (4, 4) open loop, states (v, p, r, phi) (:func:`pyanalysis.fdm.lateral_linearize.lateral_matrix`).
     B : numpy.ndarray
         (4, 2) per unit stick and pedal.
     gains : dict

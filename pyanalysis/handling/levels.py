@@ -83,9 +83,9 @@ def dutch_roll_phi_beta(point) -> float:
 
     Parameters
     ----------
-    point : pyanalysis.fdm.transitions.SamplePoint
+    point : pyanalysis.fdm.transition_flights.SamplePoint
     """
-    from ..fdm.lateral import lateral_matrix
+    from ..fdm.lateral_linearize import lateral_matrix
     ld, named = point.lateral["jsbsim"]
     dr = [complex(lam) for lam, name in named if name == "dutch_roll" and complex(lam).imag > 0]
     s = point.state
@@ -102,7 +102,7 @@ def lateral_levels(point, in_scope: bool) -> list:
 
     Parameters
     ----------
-    point : pyanalysis.fdm.transitions.SamplePoint
+    point : pyanalysis.fdm.transition_flights.SamplePoint
     in_scope : bool
         At or above V_con.
     """
@@ -118,7 +118,7 @@ def point_levels(point, fdm, V_con_kts: float, sources=("jsbsim", "closed_form")
 
     Parameters
     ----------
-    point : pyanalysis.fdm.transitions.SamplePoint
+    point : pyanalysis.fdm.transition_flights.SamplePoint
     fdm : jsbsim.FGFDMExec
         For the SAS gains.
     V_con_kts : float
@@ -182,7 +182,7 @@ def transition_levels(transition, fdm) -> list:
 
     Parameters
     ----------
-    transition : pyanalysis.fdm.transitions.Transition
+    transition : pyanalysis.fdm.transition_flights.Transition
         Flown or trimmed in JSBSim (points with control derivatives).
     fdm : jsbsim.FGFDMExec
         A loaded P.1127, for the SAS gains.

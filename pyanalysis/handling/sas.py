@@ -317,7 +317,7 @@ def design(transition, fdm, d) -> GainSchedule:
 
     Parameters
     ----------
-    transition : pyanalysis.fdm.transitions.Transition
+    transition : pyanalysis.fdm.transition_flights.Transition
         The accelerating transition (flown with the attitude hold), its points linearized.
     fdm : jsbsim.FGFDMExec
         A loaded P.1127, for the attitude hold's gains and the trim map.

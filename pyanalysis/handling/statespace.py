@@ -92,7 +92,7 @@ def model_at(point, source: str = "jsbsim", g: float = G_FPS2):
 
     Parameters
     ----------
-    point : pyanalysis.fdm.transitions.SamplePoint
+    point : pyanalysis.fdm.transition_flights.SamplePoint
         A linearized point (JSBSim flown or trimmed).
     source : {"jsbsim", "closed_form"}
         Whose derivatives.
@@ -113,7 +113,7 @@ def model_at(point, source: str = "jsbsim", g: float = G_FPS2):
 
 LATERAL_STATES = ("v_fps", "p_rad_sec", "r_rad_sec", "phi_rad")
 """State names of the lateral models: side velocity [ft/s], roll and yaw rates [rad/s],
-bank [rad] (:mod:`pyanalysis.fdm.lateral`)."""
+bank [rad] (:mod:`pyanalysis.fdm.lateral_linearize`)."""
 
 LATERAL_STATE_UNITS = {"v_fps": "ft/s", "p_rad_sec": "rad/s", "r_rad_sec": "rad/s", "phi_rad": "rad"}
 """Their units."""
@@ -124,7 +124,7 @@ def lateral_model_at(point, g: float | None = None):
 
     Parameters
     ----------
-    point : pyanalysis.fdm.transitions.SamplePoint
+    point : pyanalysis.fdm.transition_flights.SamplePoint
         A point of a JSBSim transition (its ``lateral`` and ``lateral_controls``).
     g : float, optional
         Gravity [ft/s^2]; default JSBSim's at the point (``point.gravity_fps2``), which
@@ -139,7 +139,7 @@ def lateral_model_at(point, g: float | None = None):
     """
     import control
 
-    from ..fdm.lateral import LATERAL_CONTROLS, lateral_matrix
+    from ..fdm.lateral_linearize import LATERAL_CONTROLS, lateral_matrix
 
     if "jsbsim" not in point.lateral or "jsbsim" not in point.lateral_controls:
         raise InputError(f"point {point.point_id} has no lateral linearization")

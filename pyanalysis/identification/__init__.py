@@ -4,7 +4,7 @@ The thesis's Fig. 2 and its Fortran data cards are lost; the model's missing
 inputs were estimated one at a time (docs/data-provenance.md). Here they are
 identified, as a flight-test engineer identifies a model, from the thesis's own
 reported results of the *accelerating* transition (Section VI), through the
-port of its Appendix B program (:func:`pyanalysis.thesis.transitions.accelerating`,
+port of its Appendix B program (:func:`pyanalysis.thesis.transition_programs.accelerating`,
 1 s Euler steps as the thesis):
 
 * :mod:`~pyanalysis.identification.targets` -- the thesis's statements, each typed

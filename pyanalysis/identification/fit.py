@@ -21,7 +21,7 @@ import numpy as np
 
 from ..model import AircraftData
 from ..thesis.forms import check_form
-from ..thesis.transitions import accelerating
+from ..thesis.transition_programs import accelerating
 from .parameters import PARAMETERS, apply, from_unit, independent_values, to_unit
 from .targets import TARGETS, evaluate_targets
 from ..errors import InputError

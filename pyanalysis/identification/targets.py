@@ -24,7 +24,7 @@ own).
 
 Each target has an extractor that reads the same quantity from the port of the
 thesis's Appendix B program (a list of
-:class:`~pyanalysis.thesis.transitions.TransitionPoint`, 1 s Euler steps).
+:class:`~pyanalysis.thesis.transition_programs.TransitionPoint`, 1 s Euler steps).
 
 Nothing here comes from Hawker Siddeley's Table I or from the nonaccelerating
 transition (Appendix C): they are held out for validation
@@ -47,7 +47,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..thesis.transitions import isa_speed_of_sound_fps
+from ..thesis.transition_programs import isa_speed_of_sound_fps
 from ..errors import InputError
 
 __all__ = ["Target", "TARGETS", "END_READINGS", "end_point", "evaluate_targets"]

@@ -1,6 +1,6 @@
 """Writing the project's CSV files: ``#`` lines with the title and each column's unit, then the
 table; round-off written as 0. One module, so that every table's writer (the longitudinal
-:mod:`pyanalysis.report.export`, the lateral :mod:`pyanalysis.report.lateral`) uses it.
+:mod:`pyanalysis.report.export`, the lateral :mod:`pyanalysis.report.lateral_tables`) uses it.
 """
 
 from __future__ import annotations

@@ -7,8 +7,8 @@ linearization point (their speeds differ in the last digits). Units are in
 the header (``pandas.read_csv(path, comment="#")`` reads them).
 
 The same builders serve both pipelines: the thesis's transition programs
-(:mod:`pyanalysis.thesis.transitions`) and the FDM's
-(:mod:`pyanalysis.fdm.transitions`); a point of either has ``point_id``,
+(:mod:`pyanalysis.thesis.transition_programs`) and the FDM's
+(:mod:`pyanalysis.fdm.transition_flights`); a point of either has ``point_id``,
 ``V_kts``, ``alpha_deg``, ``theta_deg``, ``nozzle_deg``, ``derivs`` ((source,
 axes) -> Derivatives) and ``root_sets()``.
 """
@@ -21,7 +21,7 @@ import pandas as pd
 
 from ..derivatives import CONTROLS, DERIVATIVES, NONDIMENSIONAL, UNITS as DERIVATIVE_UNITS
 from ..stability import mode_shape_ratios, modes
-from ..thesis.table1 import load_table1
+from ..thesis.hawker_siddeley import load_table1
 from .csvfile import ROUND_OFF, ROUND_OFF_ABS, check_writable, units_for, write_csv  # noqa: F401 (the contract's)
 
 __all__ = ["UNITS", "ROOT_UNITS", "CONTROL_UNITS", "HQ_UNITS", "NONDIMENSIONAL_UNITS", "nondimensional_table", "point_frames", "MODE_SHAPE_UNITS", "mode_shape_table", "units_for", "with_form", "derivative_table", "root_table",
@@ -136,7 +136,7 @@ def nondimensional_table(points, d) -> pd.DataFrame:
     d : pyanalysis.model.AircraftData
         S, c_bar, mass and I_yy.
     """
-    from ..thesis.transitions import isa_density
+    from ..thesis.transition_programs import isa_density
     rows = []
     for p in points:
         V_fps = p.state.V_fps
@@ -173,14 +173,14 @@ def root_table(points, lateral: bool = False) -> pd.DataFrame:
         Points of a transition (thesis or FDM).
     lateral : bool
         Add the lateral-directional roots of the points that have them (plane
-        ``lateral``, :func:`pyanalysis.report.lateral.lateral_root_table`) after the
+        ``lateral``, :func:`pyanalysis.report.lateral_tables.lateral_root_table`) after the
         longitudinal ones.
     """
     rows = [row for p in points for source, r in p.root_sets().items()
             for row in mode_rows(p.point_id, p.V_kts, source, modes(r))]
     table = pd.DataFrame(rows, columns=list(ROOT_UNITS))
     if lateral:
-        from .lateral import lateral_root_table
+        from .lateral_tables import lateral_root_table
         lat = lateral_root_table(points)
         if len(lat):
             table = pd.concat([table, lat[list(ROOT_UNITS)]], ignore_index=True)
@@ -231,7 +231,7 @@ CONTROL_UNITS = {
     "Z": "(1/m) dZ/d(input), ft/s^2 per input_unit (z down)",
     "M": "(1/I_yy) dM/d(input), rad/s^2 per input_unit (nose up)",
     "Y": "(1/m) dY/d(input), ft/s^2 per input_unit (lateral inputs; empty for the longitudinal ones)",
-    "L": "L'_input, primed with I_xz (pyanalysis.fdm.lateral), rad/s^2 per input_unit (right wing down)",
+    "L": "L'_input, primed with I_xz (pyanalysis.fdm.lateral_linearize), rad/s^2 per input_unit (right wing down)",
     "N": "N'_input, primed with I_xz, rad/s^2 per input_unit (nose right)",
 }
 """Column units of control_derivatives.csv: the B matrix (before the w_dot coupling of
@@ -283,7 +283,7 @@ def control_table(points) -> pd.DataFrame:
         Points of a transition with ``controls`` (source -> ControlDerivatives); points
         without (the thesis's own programs) give no rows.
     """
-    from ..fdm.lateral import LATERAL_CONTROLS
+    from ..fdm.lateral_linearize import LATERAL_CONTROLS
     rows = [{"point": p.point_id, "V_kts": p.V_kts, "nozzle_deg": p.nozzle_deg, "source": source, "frame": "body_cg",
              "input": k, "input_unit": _INPUT_UNIT[k], "X": c.X[k], "Z": c.Z[k], "M": c.M[k]}
             for p in points for source, c in getattr(p, "controls", {}).items() for k in c.inputs]

@@ -12,7 +12,7 @@ It evaluates and formats the systems and histories it is given (python-control's
 :func:`pyanalysis.fdm.responses.doublet_response`'s and
 :func:`~pyanalysis.fdm.responses.linear_doublet_response`'s. In the CSV contract of
 :mod:`pyanalysis.report.csvfile` (``#`` unit lines, round-off as 0, a ``point`` id that joins
-``linear_models.csv``). The figures are drawn as :mod:`pyanalysis.report.lateral`'s: pyplot
+``linear_models.csv``). The figures are drawn as :mod:`pyanalysis.report.lateral_tables`'s: pyplot
 imported when one is drawn, the project's style inside :func:`matplotlib.rc_context`, saved
 and closed by :func:`pyanalysis.report.plots.save_figure`.
 """

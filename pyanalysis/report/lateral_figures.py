@@ -1,6 +1,6 @@
 """The figure of a transition's lateral-directional roots, ``figures/lateral_roots.png``.
 
-Drawn from ``lateral_roots.csv``'s table (:func:`pyanalysis.report.lateral.lateral_root_table`)
+Drawn from ``lateral_roots.csv``'s table (:func:`pyanalysis.report.lateral_tables.lateral_root_table`)
 in the conventions of :mod:`pyanalysis.report.plots`: its style inside
 :func:`matplotlib.rc_context`, fixed margins, fixed legend places, saved by
 :func:`pyanalysis.report.plots.save_figure`. matplotlib is imported only when the figure is
@@ -25,7 +25,7 @@ def lateral_roots_figure(roots: pd.DataFrame, path: Path | str, title: str) -> P
     Parameters
     ----------
     roots : pandas.DataFrame
-        :func:`pyanalysis.report.lateral.lateral_root_table`.
+        :func:`pyanalysis.report.lateral_tables.lateral_root_table`.
     path : path
         The PNG to write.
     title : str

@@ -1,6 +1,6 @@
 """The lateral-directional section of docs/validation.md, formatted.
 
-Writes the section from :func:`pyanalysis.comparison.lateral.lateral_results` (the flown
+Writes the section from :func:`pyanalysis.comparison.lateral_checks.lateral_results` (the flown
 and trimmed transitions, N_v term by term, the 200 kt pair's shape, the hover
 disturbances): the model's derivatives and roots, whether it reproduces Fisher's low-speed
 instability ("the P-1127 is laterally unstable at low speeds", Recommendations, Ref 8:4)
@@ -35,7 +35,7 @@ def lateral_section(r: dict) -> str:
     Parameters
     ----------
     r : dict
-        :func:`pyanalysis.comparison.lateral.lateral_results`.
+        :func:`pyanalysis.comparison.lateral_checks.lateral_results`.
     """
     dataset, runs, stable_from, cross, worst_low = r["dataset"], r["runs"], r["stable_from"], r["cross"], r["worst_low"]
     rows = [f"| {V:.0f} | {noz:.1f} | {_g(ld.Yv)} | {_g(ld.Lv)} | {_g(ld.Lp)} | {_g(ld.Nv)} | {_g(ld.Nr)} | "
@@ -53,7 +53,7 @@ def lateral_section(r: dict) -> str:
         shape = (f"At 200 kt the oscillatory pair ({lam.real:+.3f} +- {lam.imag:.3f}j 1/s, period "
                  f"{2 * np.pi / lam.imag:.1f} s) has |phi/beta| = {phi_beta:.1f} and a yaw rate {r_turn:.1f} times "
                  f"the turn rate of its bank, (g/V) phi: {kind}. The table names the pair by that shape "
-                 "(`pyanalysis.fdm.lateral.classify_lateral`): a Dutch roll where its sideslip's yaw rate, "
+                 "(`pyanalysis.fdm.lateral_linearize.classify_lateral`): a Dutch roll where its sideslip's yaw rate, "
                  "omega |beta|, is at least its bank's turn rate, (g/V) |phi|, else a roll-spiral "
                  "oscillation.\n\n")
 
@@ -92,7 +92,7 @@ The model is laterally unstable at {len(r['unstable_kts'])} of the accelerating 
 exposed fin carried to the body centreline with the body depth under it (Sec. 5.3.1.1; issue 17: the
 first model applied the formula to the exposed panel and was weathercock-unstable at every speed, N_v
 -0.0043 1/(ft s) at 200 kt); Digital Datcom on a deck written from the XML checks it (the next
-section). Of the classical approximations at 200 kt (`tests/test_fdm_lateral.py`) the spiral
+section). Of the classical approximations at 200 kt (`tests/test_fdm_lateral_linearize.py`) the spiral
 (-E/D of the Routh discriminant) and the two-degree-of-freedom Dutch roll (within 30 %) hold; the
 roll subsidence as L_p and the Dutch roll with the roll residualized do not, and are strict xfails:
 both assume the roll separated from the Dutch roll, and with Datcom's roll damping (7.1.2.2, issue

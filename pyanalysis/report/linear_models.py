@@ -22,7 +22,7 @@ def linear_models(points) -> dict:
 
     Parameters
     ----------
-    points : list of pyanalysis.fdm.transitions.SamplePoint
+    points : list of pyanalysis.fdm.transition_flights.SamplePoint
         JSBSim's points (with control derivatives and the lateral linearization).
 
     Returns
@@ -34,7 +34,7 @@ def linear_models(points) -> dict:
     """
     # the matrices of model_at's and lateral_model_at's StateSpace, without building them (a
     # python-control object costs more than the rest of a point)
-    from ..fdm.lateral import LATERAL_CONTROLS, lateral_matrix
+    from ..fdm.lateral_linearize import LATERAL_CONTROLS, lateral_matrix
     from ..handling.statespace import LATERAL_STATE_UNITS, LATERAL_STATES, STATE_UNITS, STATES, input_matrix
     from ..stability import state_matrix
     from ..units import G_FPS2

@@ -1,6 +1,6 @@
 """docs/validation.md: the closed-form derivatives against Hawker Siddeley's Table I, formatted.
 
-Every number of the page is computed by :func:`pyanalysis.comparison.validation.validation_results`
+Every number of the page is computed by :func:`pyanalysis.comparison.validation_results.validation_results`
 from the model and the transcribed table; :func:`page` writes it (with the generated blocks
 of docs/errata.md and the README); ``python scripts/validate_table1.py`` runs both and a
 test keeps the page current.
@@ -13,7 +13,7 @@ import numpy as np
 from ..units import IN_PER_FT
 from ..comparison.section_vi import EFFECT_COLUMNS
 from .lateral_validation import lateral_section
-from .validation import (form_effects_table, nonaccelerating_form_effects, report, section_vi_forms,
+from .validation_tables import (form_effects_table, nonaccelerating_form_effects, report, section_vi_forms,
                          section_vi_roots)
 
 __all__ = ["page", "errata_block", "readme_forms_block", "datcom_section"]
@@ -131,11 +131,11 @@ def errata_block(eff, nonaccelerating_rows) -> str:
 
 
 def page(r) -> str:
-    """docs/validation.md from :func:`pyanalysis.comparison.validation.validation_results`.
+    """docs/validation.md from :func:`pyanalysis.comparison.validation_results.validation_results`.
 
     Parameters
     ----------
-    r : pyanalysis.comparison.validation.ValidationResults
+    r : pyanalysis.comparison.validation_results.ValidationResults
         Every number of the page, computed from the model and Table I.
     """
     d, t, cf, s, miss, b = r.d, r.table1, r.cf, r.sensitivity, r.misses, r.xu_breakdown
@@ -246,7 +246,7 @@ engine data directly.
 
 The thesis's statements on the roots of its transitions, beside the roots of
 the same programs (Appendices B and C, ported) run on this model's data,
-about the CG. `tests/test_thesis_transitions.py` asserts the structure and the
+about the CG. `tests/test_thesis_transition_programs.py` asserts the structure and the
 periods, and marks the two misses of severity as strict xfails.
 
 {section_vi_roots(r.section_vi)}
@@ -370,7 +370,7 @@ def _decides(eff) -> str:
 
 def _reconstructed_section(cf, rows) -> str:
     """The reconstructed data set's Table I comparison and Section VI roots."""
-    from ..thesis.table1 import load_table1
+    from ..thesis.hawker_siddeley import load_table1
     main, others, _, _ = report(load_table1(), cf, sens=_no_sensitivity())
     roots = section_vi_roots(rows)
     return f"""

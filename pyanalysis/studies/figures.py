@@ -211,7 +211,7 @@ def table1_inside(study: Study, table):
     """
     import pandas as pd
 
-    from ..thesis.table1 import load_table1
+    from ..thesis.hawker_siddeley import load_table1
     t1 = load_table1()
     bands = band_table(study, table)
     rows = []
@@ -236,7 +236,7 @@ def bands_figure(study: Study, table, path) -> Path:
     table : pandas.DataFrame
     path : path-like
     """
-    from ..thesis.table1 import load_table1
+    from ..thesis.hawker_siddeley import load_table1
     plt = _plt()
     bands = band_table(study, table)
     keys = list(_series(study))

@@ -109,8 +109,8 @@ class Track:
 
 
 def track_of(points, source: str) -> list:
-    """The points of a transition (thesis :class:`~pyanalysis.thesis.transitions.TransitionPoint`
-    or FDM :class:`~pyanalysis.fdm.transitions.SamplePoint`) as :class:`Track`.
+    """The points of a transition (thesis :class:`~pyanalysis.thesis.transition_programs.TransitionPoint`
+    or FDM :class:`~pyanalysis.fdm.transition_flights.SamplePoint`) as :class:`Track`.
 
     Parameters
     ----------

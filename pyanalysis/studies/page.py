@@ -1,7 +1,7 @@
 """``docs/studies.md``: the two example studies, their figures and what they say.
 
-:func:`write_page` runs (or resumes) ``studies/thesis_recommendation.toml`` and
-``studies/estimated_inputs_uncertainty.toml`` into ``out/studies/``, draws their
+:func:`write_page` runs (or resumes) ``study_files/thesis_recommendation.toml`` and
+``study_files/estimated_inputs_uncertainty.toml`` into ``out/studies/``, draws their
 figures into ``docs/figures/`` and writes the page. Every number on the page
 is read from the studies' tables; the paragraph on the thesis's
 recommendation states claims that :func:`_claims` checks against those
@@ -23,7 +23,7 @@ from .spec import load_study
 __all__ = ["write_page", "EXAMPLES"]
 
 EXAMPLES = ("thesis_recommendation", "estimated_inputs_uncertainty")
-"""The example studies of ``studies/``, in the page's order."""
+"""The example studies of ``study_files/``, in the page's order."""
 
 _SOBOL_OUTPUTS = {"worst_re_per_s": "largest real root (worst instability)", "stable_from_kts": "stable-from speed",
                   "worst_V_kts": "speed of the worst instability"}
@@ -130,7 +130,7 @@ def _recommendation(study, out: Path, fig: Path, rel) -> list:
     lines = [
         "## The thesis's recommendation: intake, CG and engine position",
         "",
-        f"`studies/{study.name}.toml`: the accelerating transition of Appendix B (the thesis's program, "
+        f"`study_files/{study.name}.toml`: the accelerating transition of Appendix B (the thesis's program, "
         f"ported; {study.dataset} data set), Saltelli's design for Sobol' indices with N = {study.samples} "
         f"(N (D + 2) = {len(table)} transitions), seed {study.seed}, and an {mp.points} x {mp.points} design map "
         f"over `{mp.x}` and `{mp.y}`. The nozzles follow the CG and the intake by the hover moment balance (the "
@@ -206,8 +206,8 @@ _PARAGRAPH = (
 def _alpha_below_table1(study):
     """Table I's angle of attack less the port's on the data set's transition, at Table I's speeds [deg]."""
     from ..model import aircraft_data, load_fdm
-    from ..thesis.table1 import load_table1
-    from ..thesis.transitions import accelerating
+    from ..thesis.hawker_siddeley import load_table1
+    from ..thesis.transition_programs import accelerating
     pts = accelerating(aircraft_data(load_fdm(dataset=study.dataset)))
     t1 = load_table1()
     return (t1.alpha_deg - np.interp(t1.V_kts, [p.V_kts for p in pts], [p.alpha_deg for p in pts])).to_numpy()
@@ -221,7 +221,7 @@ def _uncertainty(study, out: Path, rel) -> list:
     lines = [
         "## The estimated inputs' uncertainty, with Table I",
         "",
-        f"`studies/{study.name}.toml`: the eight estimated inputs of docs/data-provenance.md, each uniform over "
+        f"`study_files/{study.name}.toml`: the eight estimated inputs of docs/data-provenance.md, each uniform over "
         f"the bounds `pyanalysis.identification.parameters` cites (the reconstructed data set stores no "
         f"intervals: six of its eight values sit on a bound), a Latin hypercube of {len(table)} samples (seed "
         f"{study.seed}), the accelerating transition of Appendix B on each.",
@@ -263,7 +263,7 @@ def write_page(root, scheduler: str | None = None, workers: int | None = None, p
     Parameters
     ----------
     root : path-like
-        The repository (``studies/``, ``docs/``, ``out/``).
+        The repository (``study_files/``, ``docs/``, ``out/``).
     scheduler : str, optional
         A Dask scheduler address (default the local pool).
     workers : int, optional
@@ -280,7 +280,7 @@ def write_page(root, scheduler: str | None = None, workers: int | None = None, p
     fig = root / "docs" / "figures"
     said, parts = [], {}
     for name in EXAMPLES:
-        study = load_study(root / "studies" / f"{name}.toml")
+        study = load_study(root / "study_files" / f"{name}.toml")
         out = root / "out" / "studies" / name
         t0 = time.perf_counter()
         for r in run_study(study, out, scheduler=scheduler, workers=workers, progress=progress):
@@ -304,7 +304,7 @@ def write_page(root, scheduler: str | None = None, workers: int | None = None, p
         "are in a TOML file; the samples run on a local process pool on every core, or on a Dask cluster with "
         "`--scheduler tcp://HOST:PORT` (or `P1127_DASK_SCHEDULER`); the table (`table.csv`, units in its `#` "
         "lines) is written as samples finish, and a rerun resumes. Below, the two example studies of "
-        "`studies/`; every number is read from their tables.",
+        "`study_files/`; every number is read from their tables.",
         "",
     ]
     lines += _recommendation(*parts[EXAMPLES[0]][:2], fig, rel)

@@ -125,8 +125,8 @@ def _fly_jsbsim(d, ctx: dict, dataset: str) -> list:
     executive reused over samples by about 1e-14 in M_w, and a sample must not
     depend on what its worker ran before (the tables on any executor are identical).
     """
-    from ..fdm.transitions import fly_script, linearize_point
-    from ..thesis.table1 import table1_speeds_kts  # as the comparison's flights: Table I's speeds too
+    from ..fdm.transition_flights import fly_script, linearize_point
+    from ..thesis.hawker_siddeley import table1_speeds_kts  # as the comparison's flights: Table I's speeds too
     from .inputs import jsbsim_properties
 
     props = jsbsim_properties(d)
@@ -139,7 +139,7 @@ def _fly_jsbsim(d, ctx: dict, dataset: str) -> list:
 
 
 def _evaluate(study: Study, names: list, values, ctx: dict) -> dict:
-    from ..thesis.transitions import accelerating
+    from ..thesis.transition_programs import accelerating
     from .inputs import nominal_values
     # inputs of the study that this stage does not vary (the design map's others) stand at
     # the data set's values, so that both stages place the nozzles alike
@@ -273,7 +273,7 @@ def _warm(study: Study) -> None:
     tables: about 0.4 s a process) instead of each paying for them."""
     ctx = _context(study.transition, study.dataset)
     if study.transition == "thesis":
-        from ..thesis.transitions import accelerating
+        from ..thesis.transition_programs import accelerating
         accelerating(ctx["d"])
 
 

@@ -2,5 +2,5 @@
 transition programs of Appendices B and C, and Hawker Siddeley's Table I.
 
 Modules: :mod:`~pyanalysis.thesis.forces`, :mod:`~pyanalysis.thesis.closed_form`,
-:mod:`~pyanalysis.thesis.transitions`, :mod:`~pyanalysis.thesis.table1`.
+:mod:`~pyanalysis.thesis.transition_programs`, :mod:`~pyanalysis.thesis.hawker_siddeley`.
 """

@@ -20,7 +20,7 @@ is how each erratum's effect on the roots is measured
 (:func:`pyanalysis.comparison.section_vi.form_effects`).
 
 What is not switched: the trim. The transition programs (Appendices B and C,
-:mod:`pyanalysis.thesis.transitions`) solve the port's force model in every
+:mod:`pyanalysis.thesis.transition_programs`) solve the port's force model in every
 form, so a form changes the derivatives and roots at the same flight
 conditions, and nothing else. The thrust-slope terms and the rate terms' arms
 are the same in every form.

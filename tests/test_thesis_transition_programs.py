@@ -1,4 +1,4 @@
-"""pyanalysis.thesis.transitions: the thesis's two transition programs (Appendices B and C) ported
+"""pyanalysis.thesis.transition_programs: the thesis's two transition programs (Appendices B and C) ported
 onto the model's data."""
 
 import numpy as np
@@ -6,7 +6,7 @@ import pytest
 
 from pyanalysis.errors import ModelError
 from pyanalysis.thesis.forces import evaluate
-from pyanalysis.thesis.transitions import accelerating, in_form, isa_density, nonaccelerating
+from pyanalysis.thesis.transition_programs import accelerating, in_form, isa_density, nonaccelerating
 from pyanalysis.units import G_FPS2 as G0
 
 

@@ -1,4 +1,4 @@
-"""pyanalysis.comparison.lateral: the lateral-directional checks of docs/validation.md.
+"""pyanalysis.comparison.lateral_checks: the lateral-directional checks of docs/validation.md.
 
 What is checked, and where each expectation comes from:
 
@@ -19,7 +19,7 @@ import re
 
 import pytest
 
-from pyanalysis.comparison import lateral as L
+from pyanalysis.comparison import lateral_checks as L
 from pyanalysis.errors import InputError
 
 from conftest import quotes_off_their_lines, thesis_lines

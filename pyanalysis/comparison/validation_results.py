@@ -1,10 +1,10 @@
 """Everything docs/validation.md reports, computed once from the model and Table I.
 
 :func:`validation_results` evaluates the closed form at Table I's rows and what the
-estimates cost there (:mod:`~pyanalysis.comparison.table1`,
+estimates cost there (:mod:`~pyanalysis.comparison.closed_form_at_table1`,
 :mod:`~pyanalysis.comparison.sensitivity`), the Section VI statements in each form and data
 set (:mod:`~pyanalysis.comparison.section_vi`), the lateral-directional checks
-(:mod:`~pyanalysis.comparison.lateral`) and the comparison with Digital Datcom
+(:mod:`~pyanalysis.comparison.lateral_checks`) and the comparison with Digital Datcom
 (:mod:`~pyanalysis.comparison.digital_datcom`); :func:`pyanalysis.report.validation_page.page`
 formats them.
 """
@@ -25,13 +25,13 @@ class ValidationResults:
     d : AircraftData
         The independent data set.
     table1, cf : pandas.DataFrame
-        Table I and :func:`~pyanalysis.comparison.table1.closed_form_at_table1` at its rows.
+        Table I and :func:`~pyanalysis.comparison.closed_form_at_table1.closed_form_at_table1` at its rows.
     misses : dict
-        :func:`~pyanalysis.comparison.table1.misses`.
+        :func:`~pyanalysis.comparison.closed_form_at_table1.misses`.
     sensitivity : pandas.DataFrame
         :func:`~pyanalysis.comparison.sensitivity.sensitivity`.
     xu_breakdown : dict
-        :func:`~pyanalysis.comparison.table1.xu_breakdown` at 100 kt.
+        :func:`~pyanalysis.comparison.closed_form_at_table1.xu_breakdown` at 100 kt.
     mw110, mw110_aft, mw110_fortran : float
         :func:`~pyanalysis.comparison.section_vi.mw_cg_near` at 110 kt: the CG as estimated,
         at the aft end of the thesis's range (0.145 MAC), and in the Fortran form [1/(ft s)].
@@ -46,7 +46,7 @@ class ValidationResults:
     reconstructed : tuple or None
         (cf, Section VI rows) of the reconstructed data set.
     lateral : dict
-        :func:`~pyanalysis.comparison.lateral.lateral_results`.
+        :func:`~pyanalysis.comparison.lateral_checks.lateral_results`.
     datcom : list or None
         :func:`~pyanalysis.comparison.digital_datcom.datcom_table`.
     """
@@ -87,13 +87,13 @@ def validation_results(d, d_reconstructed=None, d_reconstructed_fortran=None,
         Digital Datcom's output for the model's deck (``tests/data/datcom/datcom.out``).
     """
     from .digital_datcom import datcom_table
-    from .lateral import lateral_results
+    from .lateral_checks import lateral_results
     from .section_vi import (form_effects, mw_cg_near, nonaccelerating_form_rows, section_vi_columns,
                              section_vi_rows)
     from .sensitivity import sensitivity
-    from .table1 import closed_form_at_table1, misses, xu_breakdown
+    from .closed_form_at_table1 import closed_form_at_table1, misses, xu_breakdown
 
-    from ..thesis.transitions import accelerating, nonaccelerating
+    from ..thesis.transition_programs import accelerating, nonaccelerating
     # the Appendix B and C ports with d, run once for every statement made of them
     ports = {"accelerating": accelerating(d), "nonaccelerating": nonaccelerating(d)}
     cf = closed_form_at_table1(d)

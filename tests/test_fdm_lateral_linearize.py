@@ -1,4 +1,4 @@
-"""pyanalysis.fdm.lateral: the lateral linearization along the transitions. The longitudinal
+"""pyanalysis.fdm.lateral_linearize: the lateral linearization along the transitions. The longitudinal
 results unchanged, the modes at 200 kt against the classical approximations, the primed
 derivatives, the control matrix in the hover by hand, the low-speed lateral behaviour Fisher
 reports, and issue 17's criteria at the transition's end."""
@@ -10,7 +10,7 @@ from dataclasses import asdict, replace
 import numpy as np
 import pytest
 
-from pyanalysis.fdm.lateral import LateralDerivatives, classify_lateral, lateral_derivatives, lateral_matrix, primed
+from pyanalysis.fdm.lateral_linearize import LateralDerivatives, classify_lateral, lateral_derivatives, lateral_matrix, primed
 from pyanalysis.model import FlightState, apply_state
 
 
@@ -82,7 +82,7 @@ def test_lateral_control_derivatives_in_the_hover_by_hand(fdm, data):
     Sec. III), over I_xx and I_zz (I_xz = 0). The yaw puffer's force is the moment over
     its arm from the CG, so Y_rudder = N_rudder I_zz / arm / m. Tolerance 1e-6: the
     differences of linear laws."""
-    from pyanalysis.fdm.lateral import lateral_control_matrix
+    from pyanalysis.fdm.lateral_linearize import lateral_control_matrix
     s = FlightState(theta_deg=6.0, nozzle_deg=84.0, stick_in=-0.5, rpm_pct=95.0)
     B = lateral_control_matrix(fdm, s)
     apply_state(fdm, s)

@@ -35,7 +35,7 @@ from ..model import (AircraftData, FlightState, aircraft_data, apply_state, thro
                      nozzle_range_deg, root_of, script_path)
 from ..stability import roots
 from ..units import KTS_TO_FPS
-from .lateral import lateral_control_matrix, lateral_derivatives, lateral_modes
+from .lateral_linearize import lateral_control_matrix, lateral_derivatives, lateral_modes
 from .fglinearization import CrossCheck
 from .linearize import control_derivatives, linearize_at
 from .trim import state_at, trim
@@ -91,9 +91,9 @@ class SamplePoint:
         the B matrix of each source.
     lateral : dict
         source -> (LateralDerivatives, [(root, mode name), ...]): the lateral-directional
-        linearization (:mod:`pyanalysis.fdm.lateral`), body axes about the CG.
+        linearization (:mod:`pyanalysis.fdm.lateral_linearize`), body axes about the CG.
     lateral_controls : dict
-        source -> (4, 2) lateral B matrix (:func:`pyanalysis.fdm.lateral.lateral_control_matrix`).
+        source -> (4, 2) lateral B matrix (:func:`pyanalysis.fdm.lateral_linearize.lateral_control_matrix`).
     gravity_fps2 : float
         JSBSim's gravity at the point [ft/s^2], which the lateral roots are found with.
     """

@@ -1,4 +1,4 @@
-"""pyanalysis.comparison.table1: the thesis's closed form at each row of Hawker Siddeley's Table I.
+"""pyanalysis.comparison.closed_form_at_table1: the thesis's closed form at each row of Hawker Siddeley's Table I.
 
 What is checked, and where each expectation comes from:
 
@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pyanalysis.comparison import table1 as T
+from pyanalysis.comparison import closed_form_at_table1 as T
 from pyanalysis.errors import InputError
 
 from conftest import quotes_off_their_lines, thesis_lines
@@ -118,7 +118,7 @@ def test_the_stick_balances_the_pitching_moment_about_the_cg(cf, data):
     1e-6 ft lbf; a stick off by 1e-6 in would leave 0.01 ft lbf."""
     from pyanalysis.model import FlightState
     from pyanalysis.thesis.forces import evaluate
-    from pyanalysis.thesis.transitions import isa_density
+    from pyanalysis.thesis.transition_programs import isa_density
     rho = isa_density(T.H_FT)
     for _, r in cf.iterrows():
         s = FlightState.from_airspeed(r.V_kts, r.alpha_deg, theta_deg=6.0, nozzle_deg=r.nozzle_deg, rpm_pct=95.0,

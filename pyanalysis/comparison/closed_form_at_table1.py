@@ -1,11 +1,11 @@
 """The thesis's closed form at each row of Hawker Siddeley's Table I.
 
-Table I of the thesis (:mod:`pyanalysis.thesis.table1`) gives Hawker Siddeley's
+Table I of the thesis (:mod:`pyanalysis.thesis.hawker_siddeley`) gives Hawker Siddeley's
 derivatives of the accelerating transition at 50-200 kt, in wind axes and, converted by
 the thesis, in body axes, both about the wing-body aerodynamic centre.
 :func:`closed_form_at_table1` evaluates the closed form at each row's speed and angle of
 attack, with the nozzle angle the accelerating transition (Appendix B,
-:func:`pyanalysis.thesis.transitions.accelerating`) has at that speed and the stick that
+:func:`pyanalysis.thesis.transition_programs.accelerating`) has at that speed and the stick that
 balances the moment there; :func:`misses` lists the rows beyond :data:`TARGET`;
 :func:`xu_breakdown` splits X_u by force.
 """
@@ -20,8 +20,8 @@ import pandas as pd
 from ..model import AircraftData, FlightState
 from ..thesis.closed_form import derivatives
 from ..thesis.forms import resolve_form
-from ..thesis.table1 import load_table1
-from ..thesis.transitions import accelerating, isa_density, moment_trim_stick
+from ..thesis.hawker_siddeley import load_table1
+from ..thesis.transition_programs import accelerating, isa_density, moment_trim_stick
 
 __all__ = ["COMPARED", "TARGET", "H_FT", "closed_form_at_table1", "xu_breakdown", "misses", "load_table1"]
 

@@ -1,4 +1,4 @@
-"""pyanalysis.thesis.table1: Hawker Siddeley's derivatives as the thesis's Table I prints them.
+"""pyanalysis.thesis.hawker_siddeley: Hawker Siddeley's derivatives as the thesis's Table I prints them.
 
 Every expected value is typed here from the thesis text (AFIT GAM/AE/68-11,
 ../shared/thesis/GAM-AE-68-11-winters-1968.txt): the table's first half (V, alpha, sin alpha,
@@ -20,7 +20,7 @@ import math
 import pytest
 
 from conftest import thesis_lines
-from pyanalysis.thesis.table1 import TABLE1_FILE, load_table1, table1_speeds_kts
+from pyanalysis.thesis.hawker_siddeley import TABLE1_FILE, load_table1, table1_speeds_kts
 
 # thesis line: (V kt, alpha deg, sin a, cos a, sin^2 a, X'u', X'w', Z'u', Z'w', M'u'); "6 1/2" = 6.5
 FIRST_HALF = {

@@ -1,10 +1,10 @@
-"""pyanalysis.report.lateral: a transition's lateral CSV files."""
+"""pyanalysis.report.lateral_tables: a transition's lateral CSV files."""
 
 import pandas as pd
 import pytest
 
 from pyanalysis.comparison import fly_accelerating
-from pyanalysis.report.lateral import write_lateral
+from pyanalysis.report.lateral_tables import write_lateral
 
 
 @pytest.fixture(scope="module")

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..fdm.lateral import LATERAL_UNITS
+from ..fdm.lateral_linearize import LATERAL_UNITS
 from .csvfile import write_csv
 from .lateral_figures import lateral_roots_figure  # noqa: F401  (moved to lateral_figures; old imports keep working)
 
@@ -48,7 +48,7 @@ def lateral_derivative_table(points) -> pd.DataFrame:
 
     Parameters
     ----------
-    points : sequence of pyanalysis.fdm.transitions.SamplePoint
+    points : sequence of pyanalysis.fdm.transition_flights.SamplePoint
     """
     rows = [{"point": p.point_id, "V_kts": p.V_kts, "source": source, "frame": "body_cg",
              **{k: getattr(ld, k) for k in _DERIVS}}
@@ -61,7 +61,7 @@ def lateral_root_table(points) -> pd.DataFrame:
 
     Parameters
     ----------
-    points : sequence of pyanalysis.fdm.transitions.SamplePoint
+    points : sequence of pyanalysis.fdm.transition_flights.SamplePoint
     """
     rows = []
     for p in points:
@@ -81,7 +81,7 @@ def write_lateral(points, out: Path | str, title: str) -> tuple[Path, Path]:
 
     Parameters
     ----------
-    points : sequence of pyanalysis.fdm.transitions.SamplePoint
+    points : sequence of pyanalysis.fdm.transition_flights.SamplePoint
     out : path
         Output folder.
     title : str

@@ -5,7 +5,7 @@ P-1127 is laterally unstable at low speeds". :func:`lateral_results` flies the
 accelerating transition and trims the nonaccelerating one in JSBSim and collects what the
 section reports: the derivatives and roots at :data:`SECTION_SPEEDS_KTS`, where the
 lateral roots are unstable, where N_v changes sign, N_v at 200 kt term by term
-(:func:`pyanalysis.fdm.lateral.nv_terms`), the shape of the 200 kt oscillatory pair and
+(:func:`pyanalysis.fdm.lateral_linearize.nv_terms`), the shape of the 200 kt oscillatory pair and
 the lateral hold's hover disturbances (:func:`pyanalysis.fdm.disturbances.hover_disturbances`).
 :mod:`pyanalysis.report.lateral_validation` writes the section from them.
 """
@@ -54,7 +54,7 @@ def lateral_results(dataset: str = "independent") -> dict:
         yaw rate over (g/V) phi, Dutch roll or not) or None; ``runs`` (the hover disturbances).
     """
     from ..fdm.disturbances import hover_disturbances
-    from ..fdm.lateral import lateral_matrix, nv_terms
+    from ..fdm.lateral_linearize import lateral_matrix, nv_terms
     from ..model import load_fdm
     from .sources import fly_accelerating, fly_steady
 

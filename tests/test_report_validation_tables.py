@@ -1,4 +1,4 @@
-"""pyanalysis.report.validation: the Markdown of the comparison with Table I and of Section VI.
+"""pyanalysis.report.validation_tables: the Markdown of the comparison with Table I and of Section VI.
 
 The module formats what it is given; here it is given Table I (the thesis's, its entries typed
 with their lines where a cell is checked) beside a closed form made up as Table I times (1 + e)
@@ -16,8 +16,8 @@ import pandas as pd
 import pytest
 
 from pyanalysis.comparison.section_vi import EFFECT_COLUMNS
-from pyanalysis.report import validation as V
-from pyanalysis.thesis.table1 import load_table1
+from pyanalysis.report import validation_tables as V
+from pyanalysis.thesis.hawker_siddeley import load_table1
 
 from conftest import quotes_off_their_lines, thesis_lines
 

@@ -1,8 +1,8 @@
-"""pyanalysis.comparison.validation: every number docs/validation.md reports, computed once.
+"""pyanalysis.comparison.validation_results: every number docs/validation.md reports, computed once.
 
 ``validation_results`` runs the whole comparison layer (about 7 s without the lateral flight),
-so these tests are slow; the lateral section's flight (:func:`pyanalysis.comparison.lateral.
-lateral_results`, tested in tests/test_comparison_lateral.py) is replaced by a stand-in here, and
+so these tests are slow; the lateral section's flight (:func:`pyanalysis.comparison.lateral_checks.
+lateral_results`, tested in tests/test_comparison_lateral_checks.py) is replaced by a stand-in here, and
 the tests see that its result is passed through. Checked against outside numbers:
 
 * ``table1`` is the thesis's Table I (typed with its lines) and ``misses`` are exactly the rows
@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import pytest
 
-from pyanalysis.comparison import validation as V
+from pyanalysis.comparison import validation_results as V
 
 from conftest import quotes_off_their_lines, thesis_lines
 
@@ -47,7 +47,7 @@ def res(data):
     from conftest import REPO_ROOT
     dd = (REPO_ROOT / "tests" / "data" / "datcom" / "datcom.out").read_text()
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr("pyanalysis.comparison.lateral.lateral_results", lambda *a, **k: STUB)
+        mp.setattr("pyanalysis.comparison.lateral_checks.lateral_results", lambda *a, **k: STUB)
         return V.validation_results(data, datcom_output=dd)
 
 

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from ..comparison.section_vi import EFFECT_COLUMNS
-from ..comparison.table1 import TARGET
+from ..comparison.closed_form_at_table1 import TARGET
 
 __all__ = ["report", "section_vi_roots", "section_vi_forms", "form_effects_table", "nonaccelerating_form_effects"]
 
@@ -27,9 +27,9 @@ def report(t: pd.DataFrame, cf: pd.DataFrame, sens: pd.DataFrame) -> tuple[str, 
     Parameters
     ----------
     t : pandas.DataFrame
-        Table I (:func:`pyanalysis.thesis.table1.load_table1`).
+        Table I (:func:`pyanalysis.thesis.hawker_siddeley.load_table1`).
     cf : pandas.DataFrame
-        :func:`pyanalysis.comparison.table1.closed_form_at_table1` at its rows.
+        :func:`pyanalysis.comparison.closed_form_at_table1.closed_form_at_table1` at its rows.
     sens : pandas.DataFrame
         :func:`pyanalysis.comparison.sensitivity.sensitivity`.
 

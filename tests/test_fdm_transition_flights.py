@@ -1,4 +1,4 @@
-"""pyanalysis.fdm.transitions: the transitions flown and trimmed in the JSBSim FDM. The trims'
+"""pyanalysis.fdm.transition_flights: the transitions flown and trimmed in the JSBSim FDM. The trims'
 residuals, the attitude held and the end wing-borne, the start's nozzle angle honoured, a
 departure an error, the flight envelope's warnings, the scratch folder cleaned up, and the
 largest nozzle rate the actuator's."""
@@ -69,7 +69,7 @@ def test_fly_accelerating_leaves_no_resource_warning():
 
 def test_the_maximum_nozzle_rate_is_the_actuators(fdm):
     """Bookkeeping: the CLI's largest --rate is the nozzle actuator's default rate in the XML."""
-    from pyanalysis.fdm.transitions import MAXIMUM_RATE_DPS
+    from pyanalysis.fdm.transition_flights import MAXIMUM_RATE_DPS
     from pyanalysis.model import declared
     assert MAXIMUM_RATE_DPS == declared("fcs/nozzle-rate-dps")
 
@@ -78,7 +78,7 @@ def test_fly_accelerating_leaves_out_the_cross_check_by_default():
     """Issue 27, item 6: pyanalysis.fly_accelerating() ran FGLinearization by default (12.9 s),
     the CLI not (1.3 s). The library's default is now the CLI's: no cross-check."""
     import inspect
-    from pyanalysis.fdm.transitions import fly_accelerating
+    from pyanalysis.fdm.transition_flights import fly_accelerating
     assert inspect.signature(fly_accelerating).parameters["fglin_above_kts"].default is None
 
 
@@ -112,7 +112,7 @@ def test_one_check_of_the_rate_and_start_angle_for_the_tool_and_the_library(rate
     from conftest import exit_code
 
     from pyanalysis.cli import accel_transition
-    from pyanalysis.fdm.transitions import TransitionInputError, check_transition
+    from pyanalysis.fdm.transition_flights import TransitionInputError, check_transition
     with pytest.raises(TransitionInputError, match=says) as e:
         check_transition(rate, nozzle0)
     assert e.value.argument == argument
