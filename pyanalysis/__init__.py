@@ -5,12 +5,12 @@ Two pipelines, one model:
 * :mod:`pyanalysis.thesis` -- the thesis's own method: the Section IV forces
   (``forces``), the closed-form derivatives (``closed_form``) in the derived,
   printed or Fortran form (``forms``), the transition
-  programs of Appendices B and C (``transitions``), Hawker Siddeley's Table I
-  (``table1``);
+  programs of Appendices B and C (``transition_programs``), Hawker Siddeley's Table I
+  (``hawker_siddeley``);
 * :mod:`pyanalysis.fdm` -- the JSBSim flight-dynamics model: trim from hover to
   wing-borne flight (``trim``), linearization (``linearize``, and JSBSim's own
   ``fglinearization`` as a cross-check), the transitions flown and trimmed
-  (``transitions``).
+  (``transition_flights``).
 
 Shared by both: :mod:`pyanalysis.model` (the JSBSim model files, a flight
 state, the aircraft's data), :mod:`pyanalysis.derivatives` (the one

@@ -95,6 +95,21 @@ def test_the_layout_table_lists_every_package():
     assert not missing, missing
 
 
+def test_the_layout_table_names_only_modules_its_package_has():
+    """The layout table's rows name their package's modules in backticks (`linearize`); after
+    the renames of issue 28 (fdm/transitions -> transition_flights, ...) a stale name would
+    send a reader to a file that is not there. Every bare lower-case name in a package's
+    row is a module or subpackage of it."""
+    text = (REPO_ROOT / "README.md").read_text()
+    stale = []
+    for package, row in re.findall(r"^\| `pyanalysis/(\w+)/` \|(.*)$", text, flags=re.M):
+        have = {p.stem for p in (REPO_ROOT / "pyanalysis" / package).glob("*.py")}
+        have |= {p.parent.name for p in (REPO_ROOT / "pyanalysis" / package).glob("*/__init__.py")}
+        stale += [f"{package}/{name}" for name in re.findall(r"`([a-z][a-z0-9_]*)`", row)
+                  if name not in have]
+    assert not stale, stale
+
+
 def test_every_module_has_its_test_file():
     """Issue 28, item 5: the tests mirror the code: every module pyanalysis/PKG/NAME.py has
     tests/test_PKG_NAME.py (a top-level module pyanalysis/NAME.py: tests/test_NAME.py)."""
