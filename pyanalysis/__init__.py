@@ -33,6 +33,20 @@ pyanalysis`` is cheap)::
 
 (linearizing at a state that is not trimmed gives the derivatives there, but no
 equilibrium's roots; the README's "Load it from Python" goes on to a step response).
+
+Imports
+-------
+Every module imports what it uses at its top, with three exceptions, kept lazy for
+start-up time and listed here (``tests/test_package.py`` checks the rule):
+
+* the command-line tools (:mod:`pyanalysis.cli`) import their pipelines inside ``main``,
+  after the arguments are checked, so that ``--help`` and a bad argument answer before
+  numpy, pandas or JSBSim load, and the main job imports while its flight flies in a
+  forked process;
+* the public names of the package and its subpackages (``__getattr__``), so that
+  ``import pyanalysis`` is cheap;
+* the libraries of :data:`LAZY_LIBRARIES`: each is slow to import and needed by only
+  some calls of the modules that use it, which import it inside those calls.
 """
 
 from __future__ import annotations
@@ -57,6 +71,19 @@ _PUBLIC = {
 }
 
 __all__ = sorted(_PUBLIC)
+
+LAZY_LIBRARIES = {
+    "matplotlib": "about 1 s; only the drawing functions need it, so the tables and --no-figures run without it",
+    "control": "python-control, about 1.5 s; only the state-space models and responses need it",
+    "scipy": "0.3-1 s a submodule (optimize, interpolate, io, stats); each is needed by a few functions",
+    "pandas": "about 0.5 s; the model, the trims and the closed form work on numpy alone",
+    "SALib": "only a Sobol' study samples and analyses with it",
+    "distributed": "Dask, about 1 s; only a study run on a Dask scheduler needs it",
+    "tqdm": "only a study's progress bar",
+    "jsbsim": "so that `python -m pyanalysis root` and the closed form run without loading JSBSim",
+}
+"""The third-party libraries a module outside :mod:`pyanalysis.cli` may import inside a
+function (see "Imports" above), with the reason each is kept lazy."""
 
 
 def __getattr__(name):

@@ -106,3 +106,37 @@ def test_a_wheel_carries_the_model_and_loads_outside_the_checkout(tmp_path):
     assert out.returncode == 0, out.stderr[-2000:]
     assert (fg / "P1127" / "P1127-set.xml").is_file() and (fg / "P1127" / "Models" / "P1127.ac").is_file()
     assert (fg / "P1127" / "Systems" / "Pegasus.xml").resolve().is_relative_to(site)
+
+
+def _imports_inside_functions(path: Path):
+    """(line, module) of every import statement inside a function of ``path``; a relative
+    import's module is given with its leading dots."""
+    import ast
+    tree = ast.parse(path.read_text())
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for inner in ast.walk(node):
+                if isinstance(inner, ast.Import):
+                    yield from ((inner.lineno, a.name) for a in inner.names)
+                elif isinstance(inner, ast.ImportFrom):
+                    yield inner.lineno, "." * inner.level + (inner.module or "")
+
+
+def test_imports_are_at_the_top_but_the_documented_lazy_ones():
+    """Issue 28, item 4: 270 imports were made inside functions, for start-up time, hidden
+    from readers. The rule is now pyanalysis/__init__.py's "Imports": outside the command-line
+    tools (pyanalysis/cli/) and the packages' ``__getattr__`` registries, a function imports
+    only a library of LAZY_LIBRARIES. The standard library and the package's own modules
+    import at the top."""
+    root = REPO_ROOT / "pyanalysis"
+    hidden = []
+    for path in sorted(root.rglob("*.py")):
+        rel = path.relative_to(REPO_ROOT)
+        if "cli" in path.relative_to(root).parts or "jsbsim_root" in path.parts:
+            continue
+        for line, module in _imports_inside_functions(path):
+            if path.name == "__init__.py" and module.startswith("."):
+                continue  # a registry's __getattr__
+            if module.split(".")[0] not in pyanalysis.LAZY_LIBRARIES:
+                hidden.append(f"{rel}:{line}: {module}")
+    assert not hidden, hidden
