@@ -39,7 +39,7 @@ Imports
 Every module imports what it uses at its top, with three exceptions, kept lazy for
 start-up time and listed here (``tests/test_package.py`` checks the rule):
 
-* the command-line tools (:mod:`pyanalysis.cli`) import their pipelines inside ``main``,
+* the command-line tools (:mod:`pyanalysis.cli`, and ``python -m pyanalysis``) import their pipelines inside ``main``,
   after the arguments are checked, so that ``--help`` and a bad argument answer before
   numpy, pandas or JSBSim load, and the main job imports while its flight flies in a
   forked process;

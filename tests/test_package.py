@@ -125,14 +125,14 @@ def _imports_inside_functions(path: Path):
 def test_imports_are_at_the_top_but_the_documented_lazy_ones():
     """Issue 28, item 4: 270 imports were made inside functions, for start-up time, hidden
     from readers. The rule is now pyanalysis/__init__.py's "Imports": outside the command-line
-    tools (pyanalysis/cli/) and the packages' ``__getattr__`` registries, a function imports
+    tools (pyanalysis/cli/, pyanalysis/__main__.py) and the packages' ``__getattr__`` registries, a function imports
     only a library of LAZY_LIBRARIES. The standard library and the package's own modules
     import at the top."""
     root = REPO_ROOT / "pyanalysis"
     hidden = []
     for path in sorted(root.rglob("*.py")):
         rel = path.relative_to(REPO_ROOT)
-        if "cli" in path.relative_to(root).parts or "jsbsim_root" in path.parts:
+        if "cli" in path.relative_to(root).parts or "jsbsim_root" in path.parts or rel.name == "__main__.py":
             continue
         for line, module in _imports_inside_functions(path):
             if path.name == "__init__.py" and module.startswith("."):
