@@ -50,3 +50,22 @@ def test_hover_departure_rules():
     assert hover_departure(ok) is None
     assert "not finite" in hover_departure({**ok, "u_fps": float("nan")})
     assert "attitude" in hover_departure({**ok, "theta_deg": 30.0})
+
+
+def test_write_script_writes_the_trim_and_flies_nothing(tmp_path, capsys):
+    """``--write-script PATH`` writes the generated scripts/hover.xml for the model's trim and
+    stops: no output folder, no flight. Its typed controls are the printed trim's (92.42 % RPM
+    is throttle (92.42 - 50) / 50 = 0.848, the FCS's lever law, systems/P1127-fcs.xml)."""
+    import re
+    path = tmp_path / "hover.xml"
+    assert hover.main(["--write-script", str(path), "--out", str(tmp_path / "never")]) == 0
+    printed = capsys.readouterr().out
+    assert printed.splitlines()[-1] == f"wrote {path}" and not (tmp_path / "never").exists()
+    rpm = float(re.search(r"([\d.]+) % RPM", printed).group(1))
+    typed = float(re.search(r'throttle-cmd-norm" value="([\d.]+)"', path.read_text()).group(1))
+    assert typed == pytest.approx((rpm - 50.0) / 50.0, abs=0.005 / 50.0)  # the print's 0.005 % RPM
+
+
+def test_write_script_to_an_unwritable_place_is_one_line(capsys):
+    code, lines = exit_code(hover.main, ["--write-script", "/proc/no/hover.xml"], capsys)
+    assert code == 2 and len(lines) == 1 and "--write-script /proc/no/hover.xml" in lines[0]

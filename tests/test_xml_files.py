@@ -156,15 +156,13 @@ def hover():
     return trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=84.0, rpm_pct=92.0, stick_in=-1.4))
 
 
-def test_hover_script_uses_the_current_trim(hover):
-    """scripts/hover.xml types the hover trim; it must still be the model's trim
-    (to the 4-5 figures written there)."""
-    text = (REPO_ROOT / "scripts" / "hover.xml").read_text()
-    typed = {k: float(v) for k, v in re.findall(r'<set name="fcs/(throttle-cmd-norm|nozzle-cmd-deg|stick-cmd-in)" value="([-\d.]+)"', text)}
-    # the throttle to 6 decimals: 50 + 50 x is the engine speed to 5e-5 %
-    assert 50.0 + 50.0 * typed["throttle-cmd-norm"] == pytest.approx(hover.controls["rpm_pct"], abs=1e-4)
-    assert typed["nozzle-cmd-deg"] == pytest.approx(hover.controls["nozzle_deg"], abs=1e-3)
-    assert typed["stick-cmd-in"] == pytest.approx(hover.controls["stick_in"], abs=1e-4)
+def test_hover_script_is_current(hover):
+    """scripts/hover.xml is a generated file (``python scripts/hover.py --write-script
+    scripts/hover.xml``): the model's hover trim typed into a script the jsbsim CLI flies. It
+    must be what the trim writes now, byte for byte (a stored copy against its generator:
+    tools/mutation_check.py sets it aside)."""
+    from pyanalysis.cli.hover import hover_script
+    assert (REPO_ROOT / "scripts" / "hover.xml").read_text() == hover_script(hover.controls)
 
 
 def test_the_scripts_start_stick_is_the_rcs_neutral_of_the_thesis():

@@ -77,8 +77,8 @@ STORED_COPY_TESTS = (
      "tests/test_report_handling_page.py: docs/handling-qualities.md and its README block against their generator"),
     ("test_errata_and_readme_form_blocks_are_current",
      "tests/test_report_validation_page.py: the errata and README form blocks against their generator"),
-    ("test_hover_script_uses_the_current_trim",
-     "tests/test_xml_files.py: scripts/hover.xml's typed trim against the model's trim now"),
+    ("test_hover_script_is_current",
+     "tests/test_xml_files.py: the generated scripts/hover.xml against its generator, the model's hover trim"),
     # regression bounds: today's outputs within a band, named so; any model change may move them
     ("test_longitudinal_derivatives_unchanged_by_the_lateral_model_regression_bound",
      "tests/test_fdm_lateral_linearize.py: a regression bound"),
