@@ -7,6 +7,10 @@ from dataclasses import replace
 
 import numpy as np
 
+from ..model import FlightState, apply_state
+from ..units import KTS_TO_FPS
+from .trim import trim
+
 __all__ = ["hover_disturbances"]
 
 
@@ -30,10 +34,6 @@ def hover_disturbances(fdm) -> dict:
         ``free_t20``: when the bank first passes 20 deg without the lateral hold [s] (NaN if
         never).
     """
-    from ..fdm.trim import trim
-    from ..model import FlightState, apply_state
-    from ..units import KTS_TO_FPS
-
     h = trim(fdm, FlightState(h_ft=500.0, theta_deg=6.0, nozzle_deg=84.0, rpm_pct=92.0, stick_in=-1.4))
 
     def fly(state, wind_fps=0.0, seconds=30.0):

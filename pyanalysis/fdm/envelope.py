@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model import apply_state, load_fdm
+from ..model import apply_state, control_travel, load_fdm, root_of
 
 __all__ = ["MAXIMUM_SPEED_KTS", "speed_warning", "STICK_STOP_TOLERANCE_IN", "envelope_warnings", "aft_end"]
 
@@ -59,7 +59,6 @@ def envelope_warnings(tr, fdm=None) -> list:
     fdm : jsbsim.FGFDMExec, optional
         A loaded P.1127 of the transition's data set and root (default: one is loaded).
     """
-    from ..model import control_travel, root_of
     ts = tr.timeseries
     out = [w for w in (speed_warning(float(ts.V_kts.max())),) if w]
     fdm = fdm if fdm is not None else load_fdm(tr.root, dataset=tr.dataset)

@@ -65,7 +65,9 @@ points, which are not equilibria.
 
 from __future__ import annotations
 
+import multiprocessing as mp
 import os
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -491,13 +493,11 @@ class CrossCheck:
 
     def __init__(self, states: dict, root: Path | str | None = None, background: bool = True,
                  dataset: str = "independent"):
-        import multiprocessing as mp
         self.ids = list(states)
         states = [states[i] for i in self.ids]
         self._pool = None
         cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
         if background and "fork" in mp.get_all_start_methods() and cores > 1 and states:
-            from concurrent.futures import ProcessPoolExecutor
             # One worker per core but the caller's, the points dealt out in turn: the
             # caller's own work (tables, figures) keeps a core (on 2 cores, one worker
             # finished the main job 0.5 s sooner than two).

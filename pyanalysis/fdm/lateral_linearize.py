@@ -26,10 +26,11 @@ aircraft as the weight does.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from ..derivatives import state_derivative
 from ..model import FlightState, apply_state
 from ..units import G_FPS2, KTS_TO_FPS
 
@@ -125,8 +126,6 @@ def lateral_jacobian(fdm, state: FlightState) -> np.ndarray:
         (3, 4): rows Y [lbf], L, N [ft lbf]; columns per ft/s of v, per rad/s of p and r,
         per rad of phi. The FDM is left at the point.
     """
-    from ..derivatives import state_derivative
-
     per_unit = {"phi_deg": np.degrees(1.0)}  # phi is stepped in deg; the derivative is per rad
     cols = [state_derivative(lambda st: lateral_forces(fdm, st), state, var, h) * per_unit.get(var, 1.0)
             for var, h in LATERAL_STEPS.items()]
@@ -163,8 +162,6 @@ def lateral_control_matrix(fdm, state: FlightState) -> np.ndarray:
         (4, 2): rows v_dot [ft/s^2], p_dot, r_dot [rad/s^2], phi_dot (0) per unit input;
         columns :data:`LATERAL_CONTROLS`. The FDM is left at the point.
     """
-    from ..derivatives import state_derivative
-
     cols = [state_derivative(lambda st: lateral_forces(fdm, st), state, name, _LATERAL_CONTROL_STEP, -1.0, 1.0)
             for name in LATERAL_CONTROLS]
     apply_state(fdm, state)
@@ -326,7 +323,6 @@ def nv_terms(fdm, state) -> dict:
         ``intake``, the intake momentum drag alone, -m_a l_i / I_z; ``l_i_ft``, the intake's
         arm from the CG [ft]; ``fin_doubled``, N_v with twice the fin's exposed area.
     """
-    from dataclasses import replace
     area = fdm["geometry/fin-exposed-area-ft2"]
 
     def nv(**extra):

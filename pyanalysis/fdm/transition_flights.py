@@ -24,6 +24,7 @@ from __future__ import annotations
 import functools
 import os
 import tempfile
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -33,10 +34,12 @@ import numpy as np
 from ..errors import InputError, ModelError, TrimError
 from ..model import (AircraftData, FlightState, aircraft_data, apply_state, throttle_norm, hover_nozzle_deg, jsbsim_root, load_fdm, neutral_stick_in,
                      nozzle_range_deg, root_of, script_path)
+from ..model.datasets import script_with_dataset
+from ..model.state import check_mass_properties, jsbsim_load
 from ..stability import roots
 from ..units import KTS_TO_FPS
 from .lateral_linearize import lateral_control_matrix, lateral_derivatives, lateral_modes
-from .fglinearization import CrossCheck
+from .fglinearization import CrossCheck, jsbsim_longitudinal_A
 from .linearize import control_derivatives, linearize_at
 from .trim import state_at, trim
 
@@ -242,7 +245,6 @@ def linearize_point(fdm, d: AircraftData, state: FlightState, point_id: int, tar
     lateral = {"jsbsim": (lat_d, lateral_modes(lat_d, state, g_point))}
     eig = None
     if fglin:
-        from .fglinearization import jsbsim_longitudinal_A
         A, _ = jsbsim_longitudinal_A(fdm, state, downwash_lag=True)
         eig = np.sort_complex(np.linalg.eigvals(A))
         apply_state(fdm, state)
@@ -257,7 +259,6 @@ def script_end_s() -> float:
     flies (it stops earlier, when the nozzles reach 0 deg). The script is the package's,
     whatever root flies it (:func:`pyanalysis.model.script_path`).
     """
-    import xml.etree.ElementTree as ET
     return float(ET.parse(script_path("accel_transition.xml")).getroot().find("run").get("end"))
 
 
@@ -377,11 +378,9 @@ def fly_script(rate_dps: float = 3.5, rpm_pct: float = 95.0, theta_deg: float = 
         # needs no scripts/ of its own.
         script = script_path("accel_transition.xml")
         if dataset != "independent":  # the same script with this data set's aircraft
-            from ..model.datasets import script_with_dataset
             text = script_with_dataset(script.read_text(), dataset)
             script = Path(scratch) / f"accel_transition_{dataset}.xml"
             script.write_text(text)
-        from ..model.state import jsbsim_load
         jsbsim_load(fdm.load_script, str(script), what=f"the script {script.name} with the aircraft of {root}")
         if out_dir is None:
             fdm.disable_output()
@@ -406,7 +405,6 @@ def fly_script(rate_dps: float = 3.5, rpm_pct: float = 95.0, theta_deg: float = 
         fdm["ap/attitude-hold-engage"] = float(hold)
         fdm["sas/engage"] = float(not hold)
         fdm.run_ic()
-        from ..model.state import check_mass_properties
         check_mass_properties(fdm, f"the aircraft of {root}")
         rows, states = fly_states(fdm, every_kts, progress, theta_deg,
                                   "the attitude hold" if pitch_control == "hold" else "the SAS", also_at_kts)

@@ -8,6 +8,7 @@ from importlib import resources
 from pathlib import Path
 
 from ..errors import InputError
+from ..model.datasets import FIT_FORMS
 from .parameters import PARAMETERS
 
 __all__ = ["FIT_FILE", "load_fit", "save_fit"]
@@ -28,7 +29,6 @@ def load_fit(dataset: str = "reconstructed") -> dict:
     dataset : {"reconstructed", "reconstructed-fortran"}
         Which reconstruction (:data:`pyanalysis.identification.dataset.FIT_FORMS`).
     """
-    from ..model.datasets import FIT_FORMS
     if dataset not in FIT_FORMS:
         raise InputError(f"no stored fit of the data set {dataset!r}: the reconstructions are {', '.join(FIT_FORMS)}")
     return json.loads(_fit_path(dataset).read_text())

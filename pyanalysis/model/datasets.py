@@ -8,6 +8,8 @@ identification, which writes the reconstructed aircraft
 
 from __future__ import annotations
 
+from ..errors import InputError
+
 __all__ = ["DATASETS", "RECONSTRUCTED", "RECONSTRUCTED_FORTRAN", "FIT_FORMS", "DATASET_OF_FORM", "aircraft_name",
            "script_with_dataset"]
 
@@ -43,7 +45,6 @@ def aircraft_name(dataset: str) -> str:
     'P1127-reconstructed-fortran'
     """
     if dataset not in DATASETS:
-        from ..errors import InputError
         raise InputError(f"unknown data set {dataset!r}: choose from {', '.join(DATASETS)}")
     return DATASETS[dataset]
 

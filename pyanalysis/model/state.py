@@ -6,8 +6,11 @@ Conventions: body axes x forward, z down; angles in names say their unit
 
 from __future__ import annotations
 
+import ctypes
 import os
+import re
 import sys
+import tempfile
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -16,6 +19,7 @@ import numpy as np
 
 from ..errors import InputError, ModelFileError
 from ..units import KTS_TO_FPS
+from .datasets import aircraft_name
 from .files import jsbsim_root, nozzle_range_deg, root_of
 
 __all__ = ["FlightState", "load_fdm", "apply_state", "throttle_norm"]
@@ -176,7 +180,6 @@ def _where_got(text: str, load) -> str:
     27, item 9: its non-number errors name neither file nor line): each line of the loaded
     root's XML where X stands alone as an element's text or an attribute's value, as
     " (at FILE:LINE, ...)", or "" if X is not found."""
-    import re
     m = re.search(r"but got: (.+)$", text)
     root = getattr(getattr(load, "__self__", None), "get_root_dir", None)
     if not m or root is None:
@@ -197,7 +200,6 @@ class _jsbsim_output:
     _lock = threading.Lock()
 
     def __enter__(self) -> list:
-        import tempfile
         self.said, self.saved, self.file = [""], [], None
         self._lock.acquire()
         try:
@@ -220,7 +222,6 @@ class _jsbsim_output:
         if not self.saved:
             self._lock.release()
             return False
-        import ctypes
         try:
             ctypes.CDLL(None).fflush(None)  # C stdio's buffer (std::cout's, synced) into the file
         finally:
@@ -256,8 +257,6 @@ def load_fdm(root: Path | str | None = None, dt: float = 1.0 / 120.0, dataset: s
     """
     os.environ.setdefault("JSBSIM_DEBUG", "0")
     import jsbsim
-
-    from .datasets import aircraft_name
     aircraft = aircraft_name(dataset)
     root = jsbsim_root() if root is None else Path(root)
     fdm = jsbsim.FGFDMExec(str(root))
