@@ -47,7 +47,7 @@ def res(data):
     from conftest import REPO_ROOT
     dd = (REPO_ROOT / "tests" / "data" / "datcom" / "datcom.out").read_text()
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr("pyanalysis.comparison.lateral_checks.lateral_results", lambda *a, **k: STUB)
+        mp.setattr("pyanalysis.comparison.validation_results.lateral_results", lambda *a, **k: STUB)
         return V.validation_results(data, datcom_output=dd)
 
 

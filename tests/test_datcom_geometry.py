@@ -207,13 +207,12 @@ def test_x0_of_a_body_whose_area_never_falls():
 def test_a_profile_that_does_not_start_at_the_nose_and_increase_is_refused(monkeypatch, stations):
     """Bad input: a depth profile whose stations do not start at 0 (the nose) or do not increase
     is refused with a ModelFileError naming the table."""
-    import pyanalysis.model.files as files
-    real = files.xml_table
+    real = G.xml_table
 
     def fake(name, root=None):
         if name == "geometry/fuselage-depth-in":
             return "geometry/fuselage-station-fraction", np.array(stations), np.full(len(stations), 40.0)
         return real(name, root)
-    monkeypatch.setattr(files, "xml_table", fake)
+    monkeypatch.setattr(G, "xml_table", fake)
     with pytest.raises(ModelFileError, match="geometry/fuselage-depth-in"):
         G.geometry(load_fdm())

@@ -17,8 +17,10 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
+from ..errors import InputError
 from ..model import AircraftData, FlightState
 from ..thesis.closed_form import derivatives
+from ..thesis.forces import evaluate
 from ..thesis.forms import resolve_form
 from ..thesis.hawker_siddeley import load_table1
 from ..thesis.transition_programs import accelerating, isa_density, moment_trim_stick
@@ -89,10 +91,8 @@ def xu_breakdown(d: AircraftData, V_kts: float) -> dict:
     V_kts : float
         A Table I speed [kt].
     """
-    from ..thesis.forces import evaluate
     t = load_table1()
     if not (t.V_kts == V_kts).any():
-        from ..errors import InputError
         raise InputError(f"{V_kts:g} kt is not a Table I speed: Table I has {', '.join(f'{v:g}' for v in t.V_kts)} kt")
     r = t[t.V_kts == V_kts].iloc[0]
     c = closed_form_at_table1(d, t[t.V_kts == V_kts])

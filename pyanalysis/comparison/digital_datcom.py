@@ -13,6 +13,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..datcom.digital import LATERAL_TERMS, model_coefficients, read_output
+from ..errors import InputError
+from ..model import load_fdm
+
 __all__ = ["DatcomRow", "datcom_table", "CAUSES", "BAND"]
 
 BAND = (0.10, 0.01)
@@ -116,11 +120,8 @@ def datcom_table(d, output: str) -> list[DatcomRow]:
         By derivative, then Mach, then alpha; the derivatives Digital Datcom prints at alpha 0
         only (C_Y_beta, C_n_beta and the rate and lag derivatives of pitch) at alpha 0 only.
     """
-    from ..datcom.digital import LATERAL_TERMS, model_coefficients, read_output
-    from ..model import load_fdm
     r = read_output(output)
     if _FULL not in r["static"] or _FULL not in r["dynamic"]:
-        from ..errors import InputError
         raise InputError(f"not Digital Datcom's output of the whole aircraft: no {_FULL} block")
     R = 180.0 / math.pi
     fdm = load_fdm()

@@ -14,6 +14,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..fdm.disturbances import hover_disturbances
+from ..fdm.lateral_linearize import lateral_matrix, nv_terms
+from ..model import load_fdm
+from .sources import fly_accelerating, fly_steady
+
 __all__ = ["lateral_results", "SECTION_SPEEDS_KTS"]
 
 SECTION_SPEEDS_KTS = (0, 10, 20, 30, 40, 60, 80, 100, 125, 150, 175, 200)
@@ -53,11 +58,6 @@ def lateral_results(dataset: str = "independent") -> dict:
         ``cross`` and ``stable_from`` (text, per transition); ``pair200`` (root, |phi/beta|,
         yaw rate over (g/V) phi, Dutch roll or not) or None; ``runs`` (the hover disturbances).
     """
-    from ..fdm.disturbances import hover_disturbances
-    from ..fdm.lateral_linearize import lateral_matrix, nv_terms
-    from ..model import load_fdm
-    from .sources import fly_accelerating, fly_steady
-
     tr = fly_accelerating(fglin_above_kts=None, dataset=dataset)
     table = []
     for v in SECTION_SPEEDS_KTS:

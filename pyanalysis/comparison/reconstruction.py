@@ -16,6 +16,7 @@ import numpy as np
 
 from ..identification.fit import Problem, bound_conflicts, cost_slices, identifiability, opposing_targets
 from ..identification.parameters import apply, independent_values, to_unit
+from ..thesis.transition_programs import in_form, nonaccelerating
 from .section_vi import section_vi_rows, worst_root
 from .closed_form_at_table1 import closed_form_at_table1, load_table1
 
@@ -118,7 +119,6 @@ def compare_records(d, stored, stored_fortran) -> list:
         ``non`` (the nonaccelerating Section VI rows, where -> text) and ``non_t2`` (the
         fastest time to double at 90-125 kt [s], inf if none is unstable).
     """
-    from ..thesis.transition_programs import in_form, nonaccelerating
     t1 = load_table1()
     xs = {"independent": None, "reconstructed": stored["readings"]["fortran"]["x"],
           "reconstructed-fortran": stored_fortran["readings"]["fortran"]["x"]}

@@ -15,8 +15,11 @@ from dataclasses import replace
 
 import pandas as pd
 
+from ..errors import InputError
+from ..identification.targets import TARGETS, evaluate_targets
 from ..model import AircraftData
-from ..thesis.transition_programs import accelerating
+from ..thesis.forms import ERRATA
+from ..thesis.transition_programs import accelerating, in_form, nonaccelerating
 
 __all__ = ["worst_root", "section_vi_rows", "section_vi_columns", "EFFECT_COLUMNS", "form_effects",
            "nonaccelerating_form_rows", "form_variants", "mw_cg_near"]
@@ -58,10 +61,8 @@ def section_vi_rows(d: AircraftData, transitions=("accelerating", "nonaccelerati
     exact : sequence of str
         Errata taken in the derived form (:func:`pyanalysis.thesis.forms.section_iv_derivatives`).
     """
-    from ..thesis.transition_programs import in_form, nonaccelerating
     unknown = [t for t in transitions if t not in ("accelerating", "nonaccelerating")]
     if unknown:
-        from ..errors import InputError
         raise InputError(f"unknown transition(s) {', '.join(map(repr, unknown))}: accelerating, nonaccelerating")
     points = {} if points is None else points
 
@@ -139,7 +140,6 @@ def section_vi_columns(sets, ports: dict | None = None) -> list:
     list of list
         One list of rows per set, in order.
     """
-    from ..thesis.transition_programs import nonaccelerating
     cache, cols = dict(ports or {}), []
     for label, d, form in sets:
         key = id(d)
@@ -178,7 +178,6 @@ def form_variants(skip=()) -> list:
     skip : sequence of str
         Errata left out (the nonaccelerating rows leave out E33, H1's reference shift).
     """
-    from ..thesis.forms import ERRATA
     return [("derived", "derived", ()), ("printed", "printed", ()), ("fortran", "fortran", ())] + \
         [(f"fortran, {e.id} derived", "fortran", (e.id,)) for e in ERRATA if e.id not in skip]
 
@@ -200,8 +199,6 @@ def form_effects(d: AircraftData, points=None) -> "pd.DataFrame":
         One row per variant (``variant``: ``derived``, ``printed``, ``fortran``, then
         ``fortran, E<k> derived``), one column per :data:`EFFECT_COLUMNS` target name.
     """
-    from ..identification.targets import TARGETS, evaluate_targets
-    from ..thesis.transition_programs import in_form
     pts = accelerating(d) if points is None else points
     names = [t.name for t in TARGETS]
     idx = [names.index(c[0]) for c in EFFECT_COLUMNS]
@@ -230,7 +227,6 @@ def nonaccelerating_form_rows(d: AircraftData, points=None) -> list:
         (variant label, its rows): ``derived``, ``printed``, ``fortran``, then
         ``fortran, E<k> derived``.
     """
-    from ..thesis.transition_programs import nonaccelerating
     pts = {"nonaccelerating": nonaccelerating(d) if points is None else points}
     variants = form_variants(skip=("E33",))
     return [(label, section_vi_rows(d, ("nonaccelerating",), form, pts, exact)) for label, form, exact in variants]

@@ -10,6 +10,11 @@ Callers that need the FDM alone (the studies) use :mod:`pyanalysis.fdm` directly
 
 from __future__ import annotations
 
+from ..fdm import transition_flights
+from ..thesis.closed_form import control_derivatives, derivatives_from_model
+from ..thesis.forces import evaluate
+from ..thesis.hawker_siddeley import table1_speeds_kts
+
 __all__ = ["closed_form_source", "SOURCES", "fly_accelerating", "fly_steady"]
 
 
@@ -34,8 +39,6 @@ def closed_form_source(state, d, rho: float, refs: dict) -> tuple:
     controls : ControlDerivatives
         The B matrix of the Section IV force model (body axes, CG).
     """
-    from ..thesis.closed_form import control_derivatives, derivatives_from_model
-    from ..thesis.forces import evaluate
     fm = evaluate(state, d, rho)
     derivs = {axes: derivatives_from_model(fm, d, x, z) for axes, (x, z) in refs.items()}
     return derivs, control_derivatives(state, d, rho)
@@ -54,9 +57,7 @@ def fly_accelerating(**kwargs):
     **kwargs
         As :func:`pyanalysis.fdm.transition_flights.fly_accelerating` (not ``sources``, ``also_at_kts``).
     """
-    from ..fdm.transition_flights import fly_accelerating as fly
-    from ..thesis.hawker_siddeley import table1_speeds_kts
-    return fly(sources=SOURCES, also_at_kts=table1_speeds_kts(), **kwargs)
+    return transition_flights.fly_accelerating(sources=SOURCES, also_at_kts=table1_speeds_kts(), **kwargs)
 
 
 def fly_steady(**kwargs):
@@ -67,5 +68,4 @@ def fly_steady(**kwargs):
     **kwargs
         As :func:`pyanalysis.fdm.transition_flights.fly_steady` (not ``sources``).
     """
-    from ..fdm.transition_flights import fly_steady as fly
-    return fly(sources=SOURCES, **kwargs)
+    return transition_flights.fly_steady(sources=SOURCES, **kwargs)

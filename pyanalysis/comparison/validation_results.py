@@ -13,6 +13,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..thesis.transition_programs import accelerating, nonaccelerating
+from .closed_form_at_table1 import closed_form_at_table1, misses, xu_breakdown
+from .digital_datcom import datcom_table
+from .lateral_checks import lateral_results
+from .section_vi import form_effects, mw_cg_near, nonaccelerating_form_rows, section_vi_columns, section_vi_rows
+from .sensitivity import sensitivity
+
 __all__ = ["ValidationResults", "validation_results"]
 
 
@@ -86,14 +93,6 @@ def validation_results(d, d_reconstructed=None, d_reconstructed_fortran=None,
     datcom_output : str, optional
         Digital Datcom's output for the model's deck (``tests/data/datcom/datcom.out``).
     """
-    from .digital_datcom import datcom_table
-    from .lateral_checks import lateral_results
-    from .section_vi import (form_effects, mw_cg_near, nonaccelerating_form_rows, section_vi_columns,
-                             section_vi_rows)
-    from .sensitivity import sensitivity
-    from .closed_form_at_table1 import closed_form_at_table1, misses, xu_breakdown
-
-    from ..thesis.transition_programs import accelerating, nonaccelerating
     # the Appendix B and C ports with d, run once for every statement made of them
     ports = {"accelerating": accelerating(d), "nonaccelerating": nonaccelerating(d)}
     cf = closed_form_at_table1(d)

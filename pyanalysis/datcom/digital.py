@@ -32,6 +32,11 @@ import re
 
 import numpy as np
 
+from ..model.files import xml_table
+from ..model.state import FlightState, apply_state, load_fdm
+from ..units import KTS_TO_FPS
+from .geometry import geometry
+
 __all__ = ["deck", "read_output", "model_coefficients", "LATERAL_TERMS", "DECK_MACHS", "DECK_ALPHAS_DEG", "DECK_ALT_FT", "AILERON_DEFLECTIONS_DEG"]
 
 DECK_MACHS = (0.2, 0.3)
@@ -105,10 +110,7 @@ def deck(fdm=None, case_id: str = "P1127") -> str:
         Two cases: the configuration build-up with the dynamic derivatives (``BUILD``,
         ``DAMP``), then the ailerons (``$ASYFLP``, plain flap).
     """
-    from ..model.files import xml_table
-    from .geometry import geometry
     if fdm is None:
-        from ..model.state import load_fdm
         fdm = load_fdm()
     fdm.run_ic()
     g = fdm.get_property_value
@@ -301,8 +303,6 @@ def model_coefficients(fdm, velocity_fps: float, alpha_deg: float) -> dict:
         :data:`LATERAL_TERMS` -> value, and ``fin``: the fin's share of each, ``CYR``: the
         whole aircraft's C_Y_r (Datcom 7.4.3.1's fin term; Digital Datcom prints none).
     """
-    from ..model.state import FlightState, apply_state
-    from ..units import KTS_TO_FPS
     apply_state(fdm, FlightState.from_airspeed(velocity_fps / KTS_TO_FPS, alpha_deg, theta_deg=alpha_deg,
                                                nozzle_deg=0.0, stick_in=0.0, rpm_pct=60.0, flaps=0.0, h_ft=500.0))
     g = fdm.get_property_value

@@ -14,14 +14,18 @@ longitudinal does). ``python -m pyanalysis datcom-xml`` rewrites the block;
 from __future__ import annotations
 
 import math
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from ..errors import InputError, ModelFileError
+from ..model.files import jsbsim_root, xml_table
+from ..model.state import load_fdm
 from . import controls, rates, sideslip
-from .geometry import Geometry
+from .geometry import Geometry, geometry
 
 __all__ = ["MACH_GRID", "Estimates", "estimates", "xml_block", "write_xml", "empirical_k", "BEGIN", "END"]
 
@@ -82,7 +86,6 @@ def empirical_k(alpha_w_deg: np.ndarray, cl: np.ndarray, cdi: np.ndarray, aspect
 def _polar_k(fdm, flaps: int) -> tuple[np.ndarray, np.ndarray]:
     """K on App. A's polar (Table A-2, flaps up; A-3, flaps 50), with the tables' own lift
     coefficient, a_WB alpha_w (their C_L column), so that the polar is one polar."""
-    from ..model.files import xml_table
     name = "aero/cdi-wb-flaps0" if flaps == 0 else "aero/cdi-wb-flaps50"
     _, aw, cdi = xml_table(name)
     g = fdm.get_property_value
@@ -194,7 +197,6 @@ def write_xml(block: str, path: Path | str) -> bool:
     path : path
         The aerodynamics file.
     """
-    from ..errors import ModelFileError
     path = Path(path)
     text = path.read_text()
     pattern = re.compile(re.escape(BEGIN) + r".*?" + re.escape(END), re.S)
@@ -229,12 +231,6 @@ def regenerate(xml: Path | str | None = None, rounds: int = 3) -> tuple[Path, bo
     pyanalysis.errors.ModelFileError
         If the block does not settle.
     """
-    import os
-
-    from ..errors import InputError, ModelFileError
-    from ..model.files import jsbsim_root
-    from ..model.state import load_fdm
-    from .geometry import geometry
     path = Path(xml) if xml is not None else jsbsim_root() / "aircraft" / "P1127" / "P1127-aerodynamics.xml"
     path = path.resolve()
     if "site-packages" in path.parts or not os.access(path, os.W_OK):

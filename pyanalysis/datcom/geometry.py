@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ModelFileError
+from ..model.files import xml_table
 from ..units import IN_PER_FT
 
 __all__ = ["Geometry", "geometry", "exposed_semispan_ft", "body_x0_ft", "REFERENCE_STATIONS"]
@@ -362,7 +363,6 @@ def geometry(fdm) -> Geometry:
     ModelFileError
         If the profile does not start at the nose or its stations do not increase.
     """
-    from ..model.files import xml_table
     fdm.run_ic()
     g = fdm.get_property_value
     ft = 1.0 / IN_PER_FT

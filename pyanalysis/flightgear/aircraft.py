@@ -22,7 +22,11 @@ import os
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+from ..datcom.geometry import geometry
 from ..errors import InputError
+from ..model.files import declared, hover_nozzle_deg, jsbsim_root, nozzle_range_deg
+from ..model.state import load_fdm
+from .model3d import NOZZLES, ac3d, nozzle_pivots_m
 
 __all__ = ["keys", "AUGMENTATION", "hover_stop_deg", "braking_stop_deg", "NOZZLE_STEP_DEG", "build", "default_dir"]
 
@@ -30,13 +34,11 @@ __all__ = ["keys", "AUGMENTATION", "hover_stop_deg", "braking_stop_deg", "NOZZLE
 def hover_stop_deg() -> float:
     """The hover stop [deg]: the nozzle angle whose thrust is vertical at the attitude the
     SAS holds by default (``ap/theta-ref-deg``, 6 deg: 84 deg), read from the XML."""
-    from ..model.files import declared, hover_nozzle_deg
     return hover_nozzle_deg(declared("ap/theta-ref-deg"))
 
 
 def braking_stop_deg() -> float:
     """The braking stop [deg]: the end of the nozzle travel (the XML's actuator clip, 98.5 deg)."""
-    from ..model.files import nozzle_range_deg
     return nozzle_range_deg()[1]
 
 
@@ -126,7 +128,6 @@ setlistener("/sim/signals/fdm-initialized", func(n) {{ if (n.getBoolValue()) rea
 
 
 def _model_xml(pivots: dict) -> str:
-    from .model3d import NOZZLES
     anims = "".join(f"""
  <animation>
   <type>rotate</type>
@@ -208,11 +209,6 @@ def build(out_dir: Path | str | None = None) -> Path:
     InputError
         ``out_dir`` is a file, or cannot be written.
     """
-    from ..datcom.geometry import geometry
-    from ..model.files import jsbsim_root
-    from ..model.state import load_fdm
-    from .model3d import ac3d, nozzle_pivots_m
-
     out = Path(out_dir) if out_dir is not None else default_dir()
     if out.exists() and not out.is_dir():
         raise InputError(f"fg-aircraft: {out} is a file, not a folder")
