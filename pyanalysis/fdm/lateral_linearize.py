@@ -30,12 +30,12 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-from ..derivatives import state_derivative
 from ..model import FlightState, apply_state
 from ..units import G_FPS2, KTS_TO_FPS
+from .linearize import difference_jacobian
 
 __all__ = ["LATERAL_CONTROLS", "lateral_control_matrix", "LATERAL_STEPS", "LateralDerivatives", "lateral_forces", "lateral_jacobian", "lateral_derivatives", "nv_terms",
-           "lateral_matrix", "lateral_modes", "primed", "classify_lateral", "CLASSICAL_ABOVE_KTS", "NEUTRAL_PER_SEC", "LATERAL_UNITS"]
+           "lateral_matrix", "lateral_modes", "primed", "primed_moments", "classify_lateral", "CLASSICAL_ABOVE_KTS", "NEUTRAL_PER_SEC", "LATERAL_UNITS"]
 
 LATERAL_STEPS = {"v_fps": 0.01, "p_rad_sec": 1e-4, "r_rad_sec": 1e-4, "phi_deg": 0.01}
 """Central-difference steps [ft/s, rad/s, rad/s, deg], as the longitudinal ones: small
@@ -127,10 +127,8 @@ def lateral_jacobian(fdm, state: FlightState) -> np.ndarray:
         per rad of phi. The FDM is left at the point.
     """
     per_unit = {"phi_deg": np.degrees(1.0)}  # phi is stepped in deg; the derivative is per rad
-    cols = [state_derivative(lambda st: lateral_forces(fdm, st), state, var, h) * per_unit.get(var, 1.0)
-            for var, h in LATERAL_STEPS.items()]
-    apply_state(fdm, state)
-    return np.column_stack(cols)
+    J = difference_jacobian(lateral_forces, fdm, state, {var: (h,) for var, h in LATERAL_STEPS.items()})
+    return J * np.array([per_unit.get(var, 1.0) for var in LATERAL_STEPS])
 
 
 LATERAL_CONTROLS = {"aileron_norm": "lateral stick, fcs/aileron-cmd-norm (-1 to 1, positive right roll)",
@@ -162,20 +160,37 @@ def lateral_control_matrix(fdm, state: FlightState) -> np.ndarray:
         (4, 2): rows v_dot [ft/s^2], p_dot, r_dot [rad/s^2], phi_dot (0) per unit input;
         columns :data:`LATERAL_CONTROLS`. The FDM is left at the point.
     """
-    cols = [state_derivative(lambda st: lateral_forces(fdm, st), state, name, _LATERAL_CONTROL_STEP, -1.0, 1.0)
-            for name in LATERAL_CONTROLS]
-    apply_state(fdm, state)
-    J = np.column_stack(cols)
+    J = difference_jacobian(lateral_forces, fdm, state,
+                            {name: (_LATERAL_CONTROL_STEP, -1.0, 1.0) for name in LATERAL_CONTROLS})
     m, Ixx, Izz, Ixz = _inertia(fdm)
-    d = 1.0 - Ixz**2 / (Ixx * Izz)
     Y, L, N = J
-    return np.array([Y / m, (L / Ixx + (Ixz / Ixx) * N / Izz) / d, (N / Izz + (Ixz / Izz) * L / Ixx) / d,
-                     np.zeros(len(LATERAL_CONTROLS))])
+    return np.array([Y / m, *primed_moments(L, N, Ixx, Izz, Ixz), np.zeros(len(LATERAL_CONTROLS))])
 
 
 def _inertia(fdm) -> tuple[float, float, float, float]:
     return (fdm["inertia/mass-slugs"], fdm["inertia/ixx-slugs_ft2"], fdm["inertia/izz-slugs_ft2"],
             fdm["inertia/ixz-slugs_ft2"])
+
+
+def primed_moments(L, N, Ixx: float, Izz: float, Ixz: float) -> tuple:
+    """L' and N', the rolling and yawing accelerations of moments L and N with the product of
+    inertia (Etkin & Reid Table 4.5): each axis's moment over its inertia, and the other's
+    through I_xz, over 1 - I_xz^2/(I_x I_z).
+
+    Parameters
+    ----------
+    L, N : float or numpy.ndarray
+        Rolling and yawing moments [ft lbf] (or their derivatives).
+    Ixx, Izz, Ixz : float
+        Moments and product of inertia [slug ft^2] (I_xz = integral of x z dm, body axes).
+
+    Returns
+    -------
+    L', N' : float or numpy.ndarray
+        [rad/s^2] per unit of what L and N are per.
+    """
+    d = 1.0 - Ixz**2 / (Ixx * Izz)
+    return (L / Ixx + (Ixz / Ixx) * N / Izz) / d, (N / Izz + (Ixz / Izz) * L / Ixx) / d
 
 
 def primed(J: np.ndarray, mass_slug: float, Ixx: float, Izz: float, Ixz: float) -> LateralDerivatives:
@@ -191,9 +206,7 @@ def primed(J: np.ndarray, mass_slug: float, Ixx: float, Izz: float, Ixz: float) 
         Moments and product of inertia [slug ft^2] (I_xz = integral of x z dm, body axes).
     """
     Y, L, N = J
-    d = 1.0 - Ixz**2 / (Ixx * Izz)
-    Lp_ = (L / Ixx + (Ixz / Ixx) * N / Izz) / d
-    Np_ = (N / Izz + (Ixz / Izz) * L / Ixx) / d
+    Lp_, Np_ = primed_moments(L, N, Ixx, Izz, Ixz)
     return LateralDerivatives(Yv=Y[0] / mass_slug, Yp=Y[1] / mass_slug, Yr=Y[2] / mass_slug, Yphi=Y[3] / mass_slug,
                               Lv=Lp_[0], Lp=Lp_[1], Lr=Lp_[2], Lphi=Lp_[3],
                               Nv=Np_[0], Np=Np_[1], Nr=Np_[2], Nphi=Np_[3])

@@ -39,7 +39,7 @@ from ..derivatives import CONTROL_STEPS, CONTROLS, ControlDerivatives, Derivativ
 from ..model import AircraftData, FlightState, apply_state, control_travel, root_of
 from ..units import IN_PER_FT
 
-__all__ = ["STEPS", "body_forces", "force_jacobian", "linearize", "linearize_at", "evaluations_per_point",
+__all__ = ["STEPS", "body_forces", "difference_jacobian", "force_jacobian", "linearize", "linearize_at", "evaluations_per_point",
            "control_jacobian", "control_derivatives"]
 
 STEPS = {"u_fps": 0.01, "w_fps": 0.01, "q_rad_sec": 1e-4, "wdot": 0.01}
@@ -61,6 +61,35 @@ def body_forces(fdm, state: FlightState) -> np.ndarray:
     """
     apply_state(fdm, state)
     return np.array([fdm["forces/fbx-total-lbs"], fdm["forces/fbz-total-lbs"], fdm["moments/m-total-lbsft"]])
+
+
+def difference_jacobian(forces, fdm, state: FlightState, steps: dict) -> np.ndarray:
+    """The Jacobian of JSBSim's forces and moments in some FlightState fields, by central
+    differences (one-sided at the end of a field's travel,
+    :func:`~pyanalysis.derivatives.state_derivative`): the one difference loop of the
+    longitudinal and lateral linearizations, in the states and in the pilot's inputs.
+
+    Parameters
+    ----------
+    forces : callable
+        ``forces(fdm, state) -> numpy.ndarray``, the forces and moments read from JSBSim
+        (:func:`body_forces`, :func:`pyanalysis.fdm.lateral_linearize.lateral_forces`).
+    fdm : jsbsim.FGFDMExec
+        A loaded P.1127.
+    state : FlightState
+        The point; the fields not stepped are held.
+    steps : dict
+        field -> (step,) or (step, lower end, upper end) of its travel, in the field's unit.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n forces, n fields): a column per field, per unit of it, in ``steps``' order. The
+        FDM is left at the point.
+    """
+    cols = [state_derivative(lambda st: forces(fdm, st), state, name, *step) for name, step in steps.items()]
+    apply_state(fdm, state)
+    return np.column_stack(cols)
 
 
 def evaluations_per_point() -> int:
@@ -180,10 +209,7 @@ def control_jacobian(fdm, state: FlightState, inputs=tuple(CONTROLS)) -> np.ndar
         deg, %). The FDM is left at the point.
     """
     travel = control_travel(root_of(fdm))
-    cols = [state_derivative(lambda st: body_forces(fdm, st), state, name, CONTROL_STEPS[name], *travel[name])
-            for name in inputs]
-    apply_state(fdm, state)
-    return np.column_stack(cols)
+    return difference_jacobian(body_forces, fdm, state, {name: (CONTROL_STEPS[name], *travel[name]) for name in inputs})
 
 
 def control_derivatives(fdm, state: FlightState, d: AircraftData) -> ControlDerivatives:
