@@ -19,7 +19,7 @@ import math
 
 from . import charts as ch
 from .geometry import Geometry
-from .sideslip import beta_factor
+from .sideslip import beta_factor, swept_mach_parameter
 
 __all__ = ["sweep_beta_deg", "clp_zero_lift", "dihedral_factor", "clp_drag_per_cl2", "clp_htail", "cyp_per_cl",
            "cyp_dihedral", "cnp_per_cl", "clr_per_cl", "clr_dihedral", "cnr_per_cl2", "cnr_per_cd0"]
@@ -128,11 +128,10 @@ def cyp_per_cl(g: Geometry, mach: float) -> float:
         Mach number (subsonic).
     """
     A = g.aspect_ratio
-    L = math.radians(g.sweep_c4_deg)
+    L, B = swept_mach_parameter(g, mach)
     u1 = ch.FIG_7_1_2_1_9A(A)
     u2 = ch.FIG_7_1_2_1_9B(g.sweep_c4_deg, u1)
     low = ch.FIG_7_1_2_1_9C(g.exposed_taper, u2)
-    B = math.sqrt(1 - (mach * math.cos(L)) ** 2)
     return _compressibility(A, B, math.cos(L), "Yp") * low
 
 
@@ -165,11 +164,10 @@ def cnp_per_cl(g: Geometry, mach: float) -> float:
         Mach number (subsonic).
     """
     A = g.aspect_ratio
-    L = math.radians(g.sweep_c4_deg)
+    L, B = swept_mach_parameter(g, mach)
     cL, tL = math.cos(L), math.tan(L)
     x = g.xbar_over_cbar
     low = -(A + 6 * (A + cL) * (x * tL / A + tL * tL / 12)) / (6 * (A + 4 * cL))
-    B = math.sqrt(1 - (mach * cL) ** 2)
     return _compressibility(A, B, cL, "np", tL) * low
 
 
@@ -186,11 +184,10 @@ def clr_per_cl(g: Geometry, mach: float) -> float:
         Mach number (subsonic).
     """
     A = g.exposed_aspect_ratio
-    L = math.radians(g.sweep_c4_deg)
+    L, B = swept_mach_parameter(g, mach)
     cL, tL = math.cos(L), math.tan(L)
     u = ch.FIG_7_1_3_2_10A(g.exposed_taper, A)
     low = ch.FIG_7_1_3_2_10B(0.0, g.sweep_c4_deg) + ch.FIG_7_1_3_2_10B(1.0, g.sweep_c4_deg) * u
-    B = math.sqrt(1 - (mach * cL) ** 2)
     num = 1 + A * (1 - B * B) / (2 * B * (A * B + 2 * cL)) + (A * B + 2 * cL) / (A * B + 4 * cL) * tL * tL / 8
     den = 1 + (A + 2 * cL) / (A + 4 * cL) * tL * tL / 8
     return num / den * low

@@ -16,7 +16,7 @@ from . import charts as ch
 from .geometry import REFERENCE_STATIONS, Geometry
 from ..errors import InputError
 
-__all__ = ["beta_factor", "body_kn", "body_krl", "cnbeta_body", "cybeta_body", "interference_ki", "cybeta_wing",
+__all__ = ["beta_factor", "swept_mach_parameter", "body_kn", "body_krl", "cnbeta_body", "cybeta_body", "interference_ki", "cybeta_wing",
            "clbeta_per_cl", "clbeta_zero_lift", "cnbeta_wing_per_cl2", "PER_DEG"]
 
 PER_DEG = 180.0 / math.pi
@@ -34,6 +34,21 @@ def beta_factor(mach: float) -> float:
     if not 0.0 <= mach < 1.0:
         raise InputError(f"Mach {mach} is outside Datcom's subsonic methods (0 <= M < 1)")
     return math.sqrt(1.0 - mach * mach)
+
+
+def swept_mach_parameter(g: Geometry, mach: float) -> tuple[float, float]:
+    """The quarter-chord sweep L [rad] and B = sqrt(1 - M^2 cos^2 L), the Mach parameter of
+    Datcom's compressibility factors of the swept wing (5.1.3.1, 7.1.2.1, 7.1.2.3, 7.1.3.2).
+
+    Parameters
+    ----------
+    g : Geometry
+        The model's geometry (:func:`pyanalysis.datcom.geometry.geometry`).
+    mach : float
+        Mach number (subsonic).
+    """
+    L = math.radians(g.sweep_c4_deg)
+    return L, math.sqrt(1 - (mach * math.cos(L)) ** 2)
 
 
 def body_kn(g: Geometry) -> float:
@@ -195,10 +210,9 @@ def cnbeta_wing_per_cl2(g: Geometry, mach: float) -> float:
         Mach number (subsonic).
     """
     A = g.aspect_ratio
-    L = math.radians(g.sweep_c4_deg)
+    L, B = swept_mach_parameter(g, mach)
     cL, sL, tL = math.cos(L), math.sin(L), math.tan(L)
     xbar = (g.wing_ac_x_ft - g.x_cg_ft) / g.cbar_ft
     low = 1 / (4 * math.pi * A) - tL / (math.pi * A * (A + 4 * cL)) * (cL - A / 2 - A * A / (8 * cL) + 6 * xbar * sL / A)
-    B = math.sqrt(1 - (mach * cL) ** 2)
     f_m = (A + 4 * cL) / (A * B + 4 * cL) * (A * A * B * B + 4 * A * B * cL - 8 * cL * cL) / (A * A + 4 * A * cL - 8 * cL * cL)
     return f_m * low
