@@ -377,14 +377,8 @@ def mode_shape_ratios(d: Derivatives, u0: float, w0: float, theta0_rad: float, g
 
     Parameters
     ----------
-    d : Derivatives
-        Body axes about the CG.
-    u0, w0 : float
-        Trim velocities [ft/s].
-    theta0_rad : float
-        Trim attitude [rad].
-    g : float
-        Gravity [ft/s^2].
+    d, u0, w0, theta0_rad, g
+        As for :func:`mode_shapes`.
 
     Returns
     -------
