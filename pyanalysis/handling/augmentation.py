@@ -31,8 +31,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..fdm.envelope import aft_end
+from ..fdm.lateral_linearize import classify_lateral, lateral_matrix
 from ..model import apply_state
 from ..stability import state_matrix
+from .criteria import assess_lateral
+from .lateral_sas import GAIN_PROPERTIES, closed_loop_matrix
+from .levels import sas_gains
 from .statespace import input_matrix
 
 __all__ = ["FRAME_S", "longitudinal_closed_loop", "lateral_closed_loop", "augmented_roots",
@@ -66,7 +71,6 @@ def longitudinal_closed_loop(point, fdm) -> np.ndarray:
     numpy.ndarray
         (6, 6), or (5, 5) where the vertical-speed command is blended out.
     """
-    from .levels import sas_gains
     s = point.state
     th = math.radians(s.theta_deg)
     d = point.derivs[("jsbsim", "body_cg")]
@@ -98,8 +102,6 @@ def lateral_closed_loop(point, fdm) -> np.ndarray:
         With JSBSim's lateral derivatives and control matrix.
     fdm : jsbsim.FGFDMExec
     """
-    from ..fdm.lateral_linearize import lateral_matrix
-    from .lateral_sas import GAIN_PROPERTIES, closed_loop_matrix
     s = point.state
     th = math.radians(s.theta_deg)
     ld, _ = point.lateral["jsbsim"]
@@ -137,8 +139,6 @@ def lateral_levels_augmented(point, fdm, in_scope: bool) -> list:
     in_scope : bool
         At or above V_con.
     """
-    from ..fdm.lateral_linearize import classify_lateral
-    from .criteria import assess_lateral
     A = lateral_closed_loop(point, fdm)
     named = classify_lateral(A, point.V_kts)
     dr = [lam for lam, name in named if name == "dutch_roll" and lam.imag > 0]
@@ -250,7 +250,6 @@ def hover_bandwidth(point, fdm) -> list:
     # closed_loop_matrix, solved the same way).
     AL = lateral_closed_loop(point, fdm)
     BL = point.lateral_controls["jsbsim"]
-    from .lateral_sas import GAIN_PROPERTIES
     g = {k: fdm[p] for k, p in GAIN_PROPERTIES.items()}
     n = AL.shape[0]
     # heading itself, psi_dot = r / cos(theta), as a state beside e_psi (equal to it with no input)
@@ -297,7 +296,6 @@ def summary(accelerating, nonaccelerating, fdm) -> tuple:
     tuple
         (roots by transition name, the hover's bandwidths, (V_con, lateral levels) by name).
     """
-    from ..fdm.envelope import aft_end
     trs = {"accelerating": accelerating, "nonaccelerating": nonaccelerating}
     roots = {name: augmented_roots(tr, fdm) for name, tr in trs.items()}
     levels = {}

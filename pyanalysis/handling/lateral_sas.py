@@ -33,6 +33,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ModelError
+from ..fdm.lateral_linearize import lateral_control_matrix, lateral_derivatives
+from ..model import FlightState
 from .sas_xml import lateral_sas_system, write_system
 
 __all__ = ["ROLL_POLES", "YAW_POLES", "NV_TARGET", "INTEGRATOR_DECADE", "HEADING_HOLD_KTS", "BANK_AUTHORITY_DEG",
@@ -159,7 +161,6 @@ def axis_gains(ld, B: np.ndarray, theta0_rad: float, V_kts: float, floor: tuple 
 
 
 def _grid_state(V_kts: float, nozzle_deg: float):
-    from ..model import FlightState
     return FlightState.from_airspeed(V_kts, 6.0, theta_deg=6.0, nozzle_deg=nozzle_deg, rpm_pct=95.0, flaps=1.0,
                                      stick_in=-1.4)
 
@@ -177,7 +178,6 @@ def design(fdm) -> LateralSchedule:
     -------
     LateralSchedule
     """
-    from ..fdm.lateral_linearize import lateral_control_matrix, lateral_derivatives
     fdm["sas/lateral-engage"] = 0.0
     hover = lateral_control_matrix(fdm, _grid_state(0.0, GRID_NOZZLE_DEG[-1]))
     floor = (POWER_FLOOR * hover[1, 0], POWER_FLOOR * hover[2, 1])

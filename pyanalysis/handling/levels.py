@@ -15,12 +15,18 @@ divergence (the rows of :data:`INTEGRATOR_CRITERION`).
 
 from __future__ import annotations
 
+import math
+from dataclasses import replace
+
 import numpy as np
 
+from ..fdm.envelope import aft_end
+from ..fdm.lateral_linearize import lateral_matrix
 from ..model import apply_state
 from ..stability import state_matrix
-from .criteria import SPEC_8785C, assess, assess_lateral
-from .sas import closed_loop_matrix
+from ..units import KTS_TO_FPS
+from .criteria import CLAUSES, SPEC_8785C, assess, assess_lateral, level_of
+from .sas import closed_loop_matrix, speed_feedback
 from .statespace import input_matrix
 
 __all__ = ["sas_gains", "point_levels", "lateral_levels", "dutch_roll_phi_beta", "transition_levels", "worst_levels",
@@ -39,10 +45,6 @@ def sas_gains(fdm, state) -> tuple:
         A loaded P.1127 (its ``systems/P1127-sas.xml``).
     state : FlightState
     """
-    from dataclasses import replace
-
-    from ..units import KTS_TO_FPS
-    from .sas import speed_feedback
     V = state.V_fps
     h = 0.05 * KTS_TO_FPS  # ft/s along the airspeed: as the design's map slope
     scale = (V + h) / V if V > 0 else 1.0
@@ -63,9 +65,6 @@ INTEGRATOR_CRITERION = "MIL-F-8785C 3.2.1.1 T2 (s), fastest divergence with the 
 def _with_integrator(A_sas: np.ndarray, b: np.ndarray, Ki: float, in_scope: bool) -> dict:
     """3.2.1.1 on the loop with the integrator: state xi = integral of (theta - theta_cmd),
     stick += K_i xi."""
-    import math
-
-    from .criteria import CLAUSES, level_of
     A5 = np.zeros((5, 5))
     A5[:4, :4] = A_sas
     A5[:4, 4] = b * Ki
@@ -85,7 +84,6 @@ def dutch_roll_phi_beta(point) -> float:
     ----------
     point : pyanalysis.fdm.transition_flights.SamplePoint
     """
-    from ..fdm.lateral_linearize import lateral_matrix
     ld, named = point.lateral["jsbsim"]
     dr = [complex(lam) for lam, name in named if name == "dutch_roll" and complex(lam).imag > 0]
     s = point.state
@@ -187,7 +185,6 @@ def transition_levels(transition, fdm) -> list:
     fdm : jsbsim.FGFDMExec
         A loaded P.1127, for the SAS gains.
     """
-    from ..fdm.envelope import aft_end
     end = aft_end(transition, fdm)
     V_con = end[0].V_kts if end is not None and end[1] else float("inf")
     return [{"transition": transition.name, **r} for p in transition.points for r in point_levels(p, fdm, V_con)]

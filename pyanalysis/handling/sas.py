@@ -31,9 +31,12 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ModelError
-from ..model import control_travel, root_of
+from ..fdm.linearize import body_forces
+from ..model import FlightState, control_travel, root_of
+from ..units import KTS_TO_FPS
 from .criteria import equivalent_modes
 from .sas_xml import pitch_sas_system, write_system
+from .statespace import model_at
 
 __all__ = ["MARGINS", "GainSchedule", "closed_loop_matrix", "meets_margins", "design_point", "design",
            "write_xml", "SAS_XML", "THETA_PER_STICK_DEG", "gains_at", "ATTITUDE_STIFFNESS", "closed_loop_model", "speed_feedback",
@@ -136,10 +139,6 @@ def trim_map(fdm, alpha_of_V, theta_deg: float = 6.0, rpm_pct: float = 95.0, V_k
         (len(V_kts), len(nozzle_deg)) stick [in].
     """
     from scipy.optimize import brentq
-
-    from ..fdm.linearize import body_forces
-    from ..model import FlightState
-
     lo, hi = control_travel(root_of(fdm))["stick_in"]
     out = np.empty((len(V_kts), len(nozzle_deg)))
     for i, V in enumerate(V_kts):
@@ -203,7 +202,6 @@ def speed_feedback(slope_in_per_kt: float, u0_fps: float, w0_fps: float) -> tupl
     u0_fps, w0_fps : float
         The reference airspeed's body components [ft/s]. Below :data:`HOVER_KTS`, (0, 0).
     """
-    from ..units import KTS_TO_FPS
     V = math.hypot(u0_fps, w0_fps)
     if V < HOVER_KTS * KTS_TO_FPS:
         return 0.0, 0.0
@@ -333,8 +331,6 @@ def design(transition, fdm, d) -> GainSchedule:
     ValueError
         If at some point no gains meet the short-period margins.
     """
-    from .statespace import model_at
-
     Kq_ref = fdm["ap/kq-in_per_dps"] * 180.0 / math.pi
     Kt_ref = fdm["ap/kp-in_per_deg"] * 180.0 / math.pi
     points = sorted(transition.points, key=lambda p: p.V_kts)
@@ -413,7 +409,6 @@ def attitude_held_growth(points, below_kts: float = 15.0) -> dict:
     points : sequence of SamplePoint
     below_kts : float
     """
-    from .statespace import model_at
     out = {}
     for p in points:
         if p.V_kts < below_kts:

@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..derivatives import ControlDerivatives, Derivatives
+from ..fdm.lateral_linearize import LATERAL_CONTROLS, lateral_matrix
 from ..stability import state_matrix
 from ..units import G_FPS2
 from ..errors import InputError
@@ -138,9 +139,6 @@ def lateral_model_at(point, g: float | None = None):
         roots in lateral_roots.csv.
     """
     import control
-
-    from ..fdm.lateral_linearize import LATERAL_CONTROLS, lateral_matrix
-
     if "jsbsim" not in point.lateral or "jsbsim" not in point.lateral_controls:
         raise InputError(f"point {point.point_id} has no lateral linearization")
     ld, _ = point.lateral["jsbsim"]

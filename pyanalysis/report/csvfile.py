@@ -5,6 +5,7 @@ table; round-off written as 0. One module, so that every table's writer (the lon
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -38,7 +39,6 @@ def units_for(df: "pd.DataFrame", units: dict) -> dict:
     units : dict
         :data:`UNITS` or :data:`ROOT_UNITS`.
     """
-    import re
     out = dict(units)
     if "source" in df.columns and len(df):
         present = [s for s in ("jsbsim", "closed_form", "fglinearization", "hawker_siddeley")

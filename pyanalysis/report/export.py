@@ -20,9 +20,13 @@ import numpy as np
 import pandas as pd
 
 from ..derivatives import CONTROLS, DERIVATIVES, NONDIMENSIONAL, UNITS as DERIVATIVE_UNITS
+from ..fdm.lateral_linearize import LATERAL_CONTROLS
 from ..stability import mode_shape_ratios, modes
 from ..thesis.hawker_siddeley import load_table1
+from ..thesis.transition_programs import isa_density
 from .csvfile import ROUND_OFF, ROUND_OFF_ABS, check_writable, units_for, write_csv  # noqa: F401 (the contract's)
+from .lateral_tables import lateral_root_table
+from .run_report import table1_markdown  # noqa: F401 (the tools' and README's table, kept here for them)
 
 __all__ = ["UNITS", "ROOT_UNITS", "CONTROL_UNITS", "HQ_UNITS", "NONDIMENSIONAL_UNITS", "nondimensional_table", "point_frames", "MODE_SHAPE_UNITS", "mode_shape_table", "units_for", "with_form", "derivative_table", "root_table",
            "control_table", "hq_table",
@@ -136,7 +140,6 @@ def nondimensional_table(points, d) -> pd.DataFrame:
     d : pyanalysis.model.AircraftData
         S, c_bar, mass and I_yy.
     """
-    from ..thesis.transition_programs import isa_density
     rows = []
     for p in points:
         V_fps = p.state.V_fps
@@ -180,7 +183,6 @@ def root_table(points, lateral: bool = False) -> pd.DataFrame:
             for row in mode_rows(p.point_id, p.V_kts, source, modes(r))]
     table = pd.DataFrame(rows, columns=list(ROOT_UNITS))
     if lateral:
-        from .lateral_tables import lateral_root_table
         lat = lateral_root_table(points)
         if len(lat):
             table = pd.concat([table, lat[list(ROOT_UNITS)]], ignore_index=True)
@@ -283,7 +285,6 @@ def control_table(points) -> pd.DataFrame:
         Points of a transition with ``controls`` (source -> ControlDerivatives); points
         without (the thesis's own programs) give no rows.
     """
-    from ..fdm.lateral_linearize import LATERAL_CONTROLS
     rows = [{"point": p.point_id, "V_kts": p.V_kts, "nozzle_deg": p.nozzle_deg, "source": source, "frame": "body_cg",
              "input": k, "input_unit": _INPUT_UNIT[k], "X": c.X[k], "Z": c.Z[k], "M": c.M[k]}
             for p in points for source, c in getattr(p, "controls", {}).items() for k in c.inputs]
@@ -323,44 +324,3 @@ def hawker_siddeley_table(points=None) -> pd.DataFrame:
     df = pd.DataFrame(rows, columns=list(UNITS))
     df["point"] = df["point"].astype("Int64")
     return df
-
-
-def table1_markdown(derivs: pd.DataFrame, names=("Xu", "Zw", "Mq", "Mu", "Mw"), source: str = "jsbsim") -> str:
-    """A Markdown table of ``source`` and Hawker Siddeley, body axes at the a.c., at the
-    Table I speeds the transition reached.
-
-    Parameters
-    ----------
-    derivs : pandas.DataFrame
-        A derivatives.csv frame with ``hawker_siddeley`` rows whose ``point`` ids name
-        the points taken at the Table I speeds.
-    names : sequence of str
-        Derivatives to show.
-    source : str
-        The source compared (``jsbsim`` or ``closed_form``).
-
-    Returns
-    -------
-    str
-        The table; speeds the transition did not reach are listed below it.
-    """
-    hs = derivs[(derivs["source"] == "hawker_siddeley") & (derivs["frame"] == "body_ac")]
-    ours = derivs[(derivs["source"] == source) & (derivs["frame"] == "body_ac")]
-    label = {"jsbsim": "JSBSim", "closed_form": "closed form"}.get(source, source)
-    head = f"| V kt | alpha deg {label} / HS | " + " | ".join(f"{k} {label} / HS" for k in names) + " |"
-    lines = [head, "|---" * (2 + len(names)) + "|"]
-    missing = []
-    first = {}  # point id -> its first row (records, not iterrows: a tenth of the time)
-    for j in ours.to_dict("records"):
-        first.setdefault(j["point"], j)
-    for h in hs.to_dict("records"):
-        j = first.get(h["point"]) if pd.notna(h["point"]) else None
-        if j is None:
-            missing.append(f"{h['V_kts']:.0f}")
-            continue
-        cells = [f"{j[k]:.3g} / {h[k]:.3g}" for k in names]
-        lines.append(f"| {h['V_kts']:.0f} | {j['alpha_deg']:.1f} / {h['alpha_deg']:g} | " + " | ".join(cells) + " |")
-    if missing:
-        lines.append("")
-        lines.append(f"Not reached by this transition: {', '.join(missing)} kt.")
-    return "\n".join(lines)

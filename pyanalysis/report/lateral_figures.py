@@ -3,15 +3,20 @@
 Drawn from ``lateral_roots.csv``'s table (:func:`pyanalysis.report.lateral_tables.lateral_root_table`)
 in the conventions of :mod:`pyanalysis.report.plots`: its style inside
 :func:`matplotlib.rc_context`, fixed margins, fixed legend places, saved by
-:func:`pyanalysis.report.plots.save_figure`. matplotlib is imported only when the figure is
-drawn, so the tables' modules import without it.
+:func:`pyanalysis.report.plots.save_figure`. Only the tools drawing figures import this module
+(the tables' :mod:`pyanalysis.report.lateral_tables` does not), so the tables import without
+matplotlib.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
+import matplotlib
+import matplotlib.pyplot as plt
 import pandas as pd
+
+from .plots import STYLE, save_figure
 
 __all__ = ["lateral_roots_figure"]
 
@@ -31,10 +36,6 @@ def lateral_roots_figure(roots: pd.DataFrame, path: Path | str, title: str) -> P
     title : str
         The figure's title (names the data set and the transition).
     """
-    import matplotlib
-    import matplotlib.pyplot as plt
-
-    from .plots import STYLE
     with matplotlib.rc_context(STYLE):
         return _lateral_roots_figure(plt, roots, path, title)
 
@@ -62,5 +63,4 @@ def _lateral_roots_figure(plt, roots, path, title):
     if ax2.has_data():
         ax2.legend(fontsize=7, loc="upper left")
     fig.suptitle(title, fontsize=10)
-    from .plots import save_figure
     return save_figure(fig, path, dpi=100, pil_kwargs={"compress_level": 1})

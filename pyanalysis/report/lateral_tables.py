@@ -16,7 +16,6 @@ import pandas as pd
 
 from ..fdm.lateral_linearize import LATERAL_UNITS
 from .csvfile import write_csv
-from .lateral_figures import lateral_roots_figure  # noqa: F401  (moved to lateral_figures; old imports keep working)
 
 __all__ = ["LATERAL_DERIVATIVE_UNITS", "LATERAL_ROOT_UNITS", "lateral_derivative_table", "lateral_root_table",
            "write_lateral"]

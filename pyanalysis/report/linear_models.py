@@ -10,6 +10,11 @@ from pathlib import Path
 
 import numpy as np
 
+from ..fdm.lateral_linearize import LATERAL_CONTROLS, lateral_matrix
+from ..handling.statespace import LATERAL_STATE_UNITS, LATERAL_STATES, STATE_UNITS, STATES, input_matrix
+from ..stability import state_matrix
+from ..units import G_FPS2
+
 __all__ = ["INPUT_UNITS", "linear_models", "write_linear_models"]
 
 INPUT_UNITS = {"stick_in": "in", "nozzle_deg": "deg", "rpm_pct": "%", "aileron_norm": "-", "rudder_norm": "-"}
@@ -34,10 +39,6 @@ def linear_models(points) -> dict:
     """
     # the matrices of model_at's and lateral_model_at's StateSpace, without building them (a
     # python-control object costs more than the rest of a point)
-    from ..fdm.lateral_linearize import LATERAL_CONTROLS, lateral_matrix
-    from ..handling.statespace import LATERAL_STATE_UNITS, LATERAL_STATES, STATE_UNITS, STATES, input_matrix
-    from ..stability import state_matrix
-    from ..units import G_FPS2
     out = {"V_kts": np.array([p.V_kts for p in points]), "point": np.array([p.point_id for p in points])}
     long_A, long_B, lat_A, lat_B = [], [], [], []
     for p in points:

@@ -11,11 +11,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import matplotlib.pyplot as plt
 import numpy as np
 
 from ..comparison.reconstruction import NEAR_BOUND, TABLE1_COMPARED
 from ..identification.parameters import PARAMETERS
 from ..identification.targets import TARGETS
+from .plots import save_figure
 
 __all__ = ["page", "readme_block", "slices_figure"]
 
@@ -38,8 +40,6 @@ def slices_figure(sl: dict, x, x_ind, path: Path, profiles: dict | None = None) 
     profiles : dict, optional
         name -> (values, costs), as stored by the reconstruct command.
     """
-    import matplotlib.pyplot as plt
-
     n = len(sl)
     cols = 4
     rows = -(-n // cols)
@@ -64,7 +64,6 @@ def slices_figure(sl: dict, x, x_ind, path: Path, profiles: dict | None = None) 
     fig.suptitle("Reconstruction: cost across each parameter's bounds, the others held at the optimum "
                  "(slices) or re-optimized (profiles)", fontsize="small")
     fig.subplots_adjust(left=0.07, right=0.98, bottom=0.12, top=0.86, wspace=0.35, hspace=0.6)
-    from .plots import save_figure
     return save_figure(fig, path, dpi=100)
 
 

@@ -16,11 +16,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .. import __version__
 
 if TYPE_CHECKING:  # pandas is imported where a table is made, not on import
     import pandas as pd
 
-__all__ = ["Report", "markdown_table", "REPORT_FILES", "FIGURE_CAPTIONS", "worst_level_by_speed", "transition_report"]
+__all__ = ["Report", "markdown_table", "table1_markdown", "REPORT_FILES", "FIGURE_CAPTIONS", "worst_level_by_speed", "transition_report"]
 
 REPORT_FILES = ("report.html", "report.md")
 """The files :meth:`Report.write` writes into the output folder."""
@@ -44,6 +45,48 @@ def markdown_table(df: pd.DataFrame, float_format: str = "{:.4g}") -> str:
     rows = ["| " + " | ".join(map(str, df.columns)) + " |", "|" + "---|" * len(df.columns)]
     rows += ["| " + " | ".join(cell(v) for v in r) + " |" for r in df.itertuples(index=False)]
     return "\n".join(rows)
+
+
+def table1_markdown(derivs: pd.DataFrame, names=("Xu", "Zw", "Mq", "Mu", "Mw"), source: str = "jsbsim") -> str:
+    """A Markdown table of ``source`` and Hawker Siddeley, body axes at the a.c., at the
+    Table I speeds the transition reached.
+
+    Parameters
+    ----------
+    derivs : pandas.DataFrame
+        A derivatives.csv frame with ``hawker_siddeley`` rows whose ``point`` ids name
+        the points taken at the Table I speeds.
+    names : sequence of str
+        Derivatives to show.
+    source : str
+        The source compared (``jsbsim`` or ``closed_form``).
+
+    Returns
+    -------
+    str
+        The table; speeds the transition did not reach are listed below it.
+    """
+    import pandas as pd
+    hs = derivs[(derivs["source"] == "hawker_siddeley") & (derivs["frame"] == "body_ac")]
+    ours = derivs[(derivs["source"] == source) & (derivs["frame"] == "body_ac")]
+    label = {"jsbsim": "JSBSim", "closed_form": "closed form"}.get(source, source)
+    head = f"| V kt | alpha deg {label} / HS | " + " | ".join(f"{k} {label} / HS" for k in names) + " |"
+    lines = [head, "|---" * (2 + len(names)) + "|"]
+    missing = []
+    first = {}  # point id -> its first row (records, not iterrows: a tenth of the time)
+    for j in ours.to_dict("records"):
+        first.setdefault(j["point"], j)
+    for h in hs.to_dict("records"):
+        j = first.get(h["point"]) if pd.notna(h["point"]) else None
+        if j is None:
+            missing.append(f"{h['V_kts']:.0f}")
+            continue
+        cells = [f"{j[k]:.3g} / {h[k]:.3g}" for k in names]
+        lines.append(f"| {h['V_kts']:.0f} | {j['alpha_deg']:.1f} / {h['alpha_deg']:g} | " + " | ".join(cells) + " |")
+    if missing:
+        lines.append("")
+        lines.append(f"Not reached by this transition: {', '.join(missing)} kt.")
+    return "\n".join(lines)
 
 
 def _text(s: str) -> str:
@@ -129,7 +172,6 @@ class Report:
         import jsbsim
         import pandas as pd
 
-        from .. import __version__
         # no date: a rerun writes the same bytes, as every other output of the tools
         stamp = f"pyanalysis {__version__}, JSBSim {jsbsim.__version__}"
         warnings = self.warnings or ["none"]
@@ -238,7 +280,6 @@ def transition_report(out: Path, title: str, options: dict, warnings: list, summ
         The figures this run wrote (names of :data:`FIGURE_CAPTIONS`); others in the folder are
         an earlier run's and are not shown.
     """
-    from .export import table1_markdown
     r = Report(title, options, list(warnings), summary)
     r.table("JSBSim against Table I", table1_markdown(derivs), table1_note or
             "Body axes about the wing-body a.c.; each cell JSBSim / Hawker Siddeley. Table I is never fitted.")

@@ -19,10 +19,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import matplotlib.pyplot as plt
 import numpy as np
 
 from ..derivatives import UNITS
-from .inputs import BY_NAME
+from ..model import aircraft_data, load_fdm
+from ..report.plots import save_figure
+from ..thesis.hawker_siddeley import load_table1
+from .inputs import BY_NAME, nominal_values
 from .outputs import SCALARS, parse_output
 from .runner import read_table
 from .sampling import salib_problem
@@ -35,10 +39,6 @@ _LABEL = {"worst_re_per_s": "largest real root (1/s)", "worst_t_double_s": "wors
           "worst_V_kts": "speed of the worst instability (kt)", "stable_from_kts": "stable from (kt)",
           "end_V_kts": "end speed (kt)", "max_alpha_deg": "largest alpha (deg)"}
 
-
-def _plt():
-    import matplotlib.pyplot as plt
-    return plt
 
 
 def sobol_indices(study: Study, table, output: str, seed: int | None = None) -> dict:
@@ -134,7 +134,6 @@ def sobol_figure(study: Study, table, outputs, path) -> Path:
         Scalar outputs.
     path : path-like
     """
-    plt = _plt()
     outputs = list(outputs)
     fig, axes = plt.subplots(1, len(outputs), figsize=(4.2 * len(outputs), 3.8), squeeze=False)
     names = study.input_names
@@ -155,7 +154,6 @@ def sobol_figure(study: Study, table, outputs, path) -> Path:
     fig.suptitle(f"P.1127 ({study.dataset} data set), {study.name}: Sobol' indices, "
                  f"{study.transition} transition", fontsize=10)
     fig.tight_layout()
-    from ..report.plots import save_figure
     return save_figure(fig, path, dpi=110)
 
 
@@ -211,7 +209,6 @@ def table1_inside(study: Study, table):
     """
     import pandas as pd
 
-    from ..thesis.hawker_siddeley import load_table1
     t1 = load_table1()
     bands = band_table(study, table)
     rows = []
@@ -236,8 +233,6 @@ def bands_figure(study: Study, table, path) -> Path:
     table : pandas.DataFrame
     path : path-like
     """
-    from ..thesis.hawker_siddeley import load_table1
-    plt = _plt()
     bands = band_table(study, table)
     keys = list(_series(study))
     n = len(keys)
@@ -280,7 +275,6 @@ def bands_figure(study: Study, table, path) -> Path:
     fig.tight_layout(rect=(0, 0, 1, 1 - 1.0 / height))
     fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 1 - 0.55 / height), ncol=4,
                fontsize=8, frameon=False)
-    from ..report.plots import save_figure
     return save_figure(fig, path, dpi=110)
 
 
@@ -296,7 +290,6 @@ def map_figure(study: Study, map_table, path, nominal: dict | None = None) -> Pa
     nominal : dict, optional
         The data set's input values, marked on the map.
     """
-    plt = _plt()
     m = study.map
     t = map_table.sort_values([m.x, m.y])
     xs, ys = np.unique(t[m.x]), np.unique(t[m.y])
@@ -318,13 +311,10 @@ def map_figure(study: Study, map_table, path, nominal: dict | None = None) -> Pa
     ax.set_title(f"P.1127 ({study.dataset} data set), {study.name}, {study.transition} transition\n"
                  f"others at the data set's values: {', '.join(others)}", fontsize=8)
     fig.tight_layout()
-    from ..report.plots import save_figure
     return save_figure(fig, path, dpi=110)
 
 
 def _nominal(study: Study) -> dict:
-    from ..model import aircraft_data, load_fdm
-    from .inputs import nominal_values
     return nominal_values(aircraft_data(load_fdm(dataset=study.dataset)))
 
 

@@ -27,8 +27,10 @@ import math
 from dataclasses import dataclass, replace
 from typing import Callable
 
+from ..errors import InputError
 from ..identification.parameters import PARAMETERS
 from ..model import AircraftData, nozzles_from_hover_balance, with_pitch_radius_of_gyration
+from ..model.data import STATION_FORCES
 
 __all__ = ["Input", "INPUTS", "NOZZLE_PLACEMENTS", "apply_inputs", "nominal_values", "jsbsim_properties"]
 
@@ -198,7 +200,6 @@ def apply_inputs(d: AircraftData, values: dict, nozzles: str = "hover_balance") 
     if unknown:
         raise KeyError(f"unknown inputs {sorted(unknown)}")
     if nozzles not in NOZZLE_PLACEMENTS:
-        from ..errors import InputError
         raise InputError(f"unknown nozzle placement {nozzles!r}: {', '.join(NOZZLE_PLACEMENTS)}")
     for inp in INPUTS:
         if inp.name == "engine_x_offset_in" and nozzles == "hover_balance" and set(values) & set(_BALANCED):
@@ -223,7 +224,6 @@ def jsbsim_properties(d: AircraftData) -> dict:
         Property name -> value [in].
     """
     out = {"metrics/aero-rp-z-in": d.z_ac_in}
-    from ..model.data import STATION_FORCES
     for key, forces in STATION_FORCES.items():
         for f in forces:
             out[f"external_reactions/{f}/location-x-in"] = d.stations_in[key]

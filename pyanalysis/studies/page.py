@@ -15,8 +15,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .figures import sobol_indices, study_figures, table1_inside
-from .inputs import BY_NAME
+from ..model import aircraft_data, load_fdm
+from ..thesis.hawker_siddeley import load_table1
+from ..thesis.transition_programs import accelerating
+from .figures import sobol_indices, sobol_warning, study_figures, table1_inside
+from .inputs import BY_NAME, nominal_values
 from .runner import read_table, run_study
 from .spec import load_study
 
@@ -50,15 +53,12 @@ def _sobol_table(study, table) -> tuple[str, dict]:
         cells = [f"{r['S1'][k]:.2f} ± {r['S1_conf'][k]:.2f} / {r['ST'][k]:.2f} ± {r['ST_conf'][k]:.2f}"
                  for r in res.values()]
         lines.append(f"| `{name}` | " + " | ".join(cells) + " |")
-    from .figures import sobol_warning
     warnings = [w for w in (sobol_warning(o, r, study.input_names) for o, r in res.items()) if w]
     lines += [""] + [f"**Warning**: {w}." for w in warnings] if warnings else []
     return "\n".join(lines), res
 
 
 def _map_numbers(study, m) -> dict:
-    from ..model import aircraft_data, load_fdm
-    from .inputs import nominal_values
     nom = nominal_values(aircraft_data(load_fdm(dataset=study.dataset)))
     mp = study.map
     ok = m[m.status == "ok"]
@@ -205,9 +205,6 @@ _PARAGRAPH = (
 
 def _alpha_below_table1(study):
     """Table I's angle of attack less the port's on the data set's transition, at Table I's speeds [deg]."""
-    from ..model import aircraft_data, load_fdm
-    from ..thesis.hawker_siddeley import load_table1
-    from ..thesis.transition_programs import accelerating
     pts = accelerating(aircraft_data(load_fdm(dataset=study.dataset)))
     t1 = load_table1()
     return (t1.alpha_deg - np.interp(t1.V_kts, [p.V_kts for p in pts], [p.alpha_deg for p in pts])).to_numpy()

@@ -29,16 +29,22 @@ from __future__ import annotations
 
 import json
 import math
+import multiprocessing as mp
 import os
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import ModelError
-from .inputs import BY_NAME, apply_inputs
+from ..fdm.transition_flights import fly_script, linearize_point
+from ..model import aircraft_data, load_fdm
+from ..thesis.hawker_siddeley import table1_speeds_kts  # as the comparison's flights: Table I's speeds too
+from ..thesis.transition_programs import accelerating
+from .inputs import BY_NAME, apply_inputs, jsbsim_properties, nominal_values
 from .outputs import evaluate_outputs, output_unit, track_of
 from .sampling import design, map_design
 from .spec import Study
@@ -108,7 +114,6 @@ def _context(transition: str, dataset: str) -> dict:
     """The model's data, loaded once per worker process (and per data set)."""
     key = (transition, dataset)
     if key not in _CONTEXTS:
-        from ..model import aircraft_data, load_fdm
         fdm = load_fdm(dataset=dataset)
         _CONTEXTS[key] = {"d": aircraft_data(fdm), "fdm": fdm}
     return _CONTEXTS[key]
@@ -125,13 +130,8 @@ def _fly_jsbsim(d, ctx: dict, dataset: str) -> list:
     executive reused over samples by about 1e-14 in M_w, and a sample must not
     depend on what its worker ran before (the tables on any executor are identical).
     """
-    from ..fdm.transition_flights import fly_script, linearize_point
-    from ..thesis.hawker_siddeley import table1_speeds_kts  # as the comparison's flights: Table I's speeds too
-    from .inputs import jsbsim_properties
-
     props = jsbsim_properties(d)
     _, states = fly_script(dataset=dataset, properties=props, also_at_kts=table1_speeds_kts())
-    from ..model import load_fdm
     lin = load_fdm(dataset=dataset)
     for name, value in props.items():
         lin[name] = value
@@ -139,8 +139,6 @@ def _fly_jsbsim(d, ctx: dict, dataset: str) -> list:
 
 
 def _evaluate(study: Study, names: list, values, ctx: dict) -> dict:
-    from ..thesis.transition_programs import accelerating
-    from .inputs import nominal_values
     # inputs of the study that this stage does not vary (the design map's others) stand at
     # the data set's values, so that both stages place the nozzles alike
     vals = {n: v for n, v in nominal_values(ctx["d"]).items() if n in study.input_names}
@@ -273,14 +271,11 @@ def _warm(study: Study) -> None:
     tables: about 0.4 s a process) instead of each paying for them."""
     ctx = _context(study.transition, study.dataset)
     if study.transition == "thesis":
-        from ..thesis.transition_programs import accelerating
         accelerating(ctx["d"])
 
 
 class _Local:
     def __init__(self, workers, study):
-        import multiprocessing as mp
-        from concurrent.futures import ProcessPoolExecutor
         fork = "fork" in mp.get_all_start_methods()
         if fork:
             _warm(study)
@@ -290,7 +285,6 @@ class _Local:
         self.name = "local"
 
     def map_unordered(self, fn, args_list):
-        from concurrent.futures import as_completed
         futs = [self.pool.submit(fn, *a) for a in args_list]
         try:
             for f in as_completed(futs):
@@ -371,7 +365,6 @@ def _run_stage(study, stage, names, X, out, ex, progress, limit, batch):
         bar = None
         if progress:
             from tqdm import tqdm
-            import sys
             # on a terminal the bar redraws each second; in a log, a line every 30 s
             bar = tqdm(total=len(X), initial=len(done), desc=f"{study.name} {stage}", unit="sample",
                        mininterval=1.0 if sys.stderr.isatty() else 30.0, leave=True)

@@ -51,6 +51,7 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
+from ..fdm.envelope import MAXIMUM_SPEED_KTS
 from .inputs import BY_NAME, NOZZLE_PLACEMENTS
 from .outputs import parse_output
 
@@ -177,7 +178,6 @@ def _unknown(where, got, known):
 
 
 def _speed_range():
-    from ..fdm.envelope import MAXIMUM_SPEED_KTS
     return (0.0, MAXIMUM_SPEED_KTS)
 
 
