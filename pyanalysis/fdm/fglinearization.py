@@ -65,9 +65,9 @@ points, which are not equilibria.
 
 from __future__ import annotations
 
+import concurrent.futures  # its ProcessPoolExecutor (concurrent.futures.process) loads on first use
 import multiprocessing as mp
 import os
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -502,7 +502,7 @@ class CrossCheck:
             # caller's own work (tables, figures) keeps a core (on 2 cores, one worker
             # finished the main job 0.5 s sooner than two).
             n = min(cores - 1, len(states))
-            self._pool = ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("fork"))
+            self._pool = concurrent.futures.ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("fork"))
             self._futures = [self._pool.submit(fglinearization_eigenvalues, states[i::n], root, dataset)
                              for i in range(n)]
         else:
