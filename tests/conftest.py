@@ -160,6 +160,34 @@ def exit_code(main, argv, capsys):
     return e.value.code, [line for line in err.splitlines() if line.strip()]
 
 
+def refuse_calls(monkeypatch, module, *names, error: Exception):
+    """Make ``module``'s functions ``names`` raise ``error`` if called: a test of a tool's
+    argument checks then fails loudly, instead of doing the work, when a bad argument gets through."""
+    def refused(*a, **k):
+        raise error
+    for name in names:
+        monkeypatch.setattr(module, name, refused)
+
+
+def one_error_line(prog, code, lines, *says):
+    """Assert a refusal as the tools' contract has it: exit 2 and one line ``PROG: error: ...``
+    holding each of ``says`` (``code`` and ``lines`` from :func:`exit_code`)."""
+    assert code == 2 and len(lines) == 1, lines
+    assert lines[0].startswith(f"{prog}: error: "), lines
+    for s in says:
+        assert s in lines[0], lines
+
+
+def help_text(main, capsys, prog, **kwargs) -> str:
+    """Run ``main(["--help"], **kwargs)``, assert it exits 0 with ``prog``'s usage on stdout, and
+    return that text with its white space made single spaces (argparse wraps at the terminal)."""
+    with pytest.raises(SystemExit) as e:
+        main(["--help"], **kwargs)
+    out = " ".join(capsys.readouterr().out.split())
+    assert e.value.code == 0 and out.startswith(f"usage: {prog}"), out
+    return out
+
+
 def write_file(tmp_path, text, name="study.toml"):
     """Write ``text`` to ``tmp_path/name``; returns the path."""
     p = tmp_path / name

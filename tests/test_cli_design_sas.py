@@ -10,9 +10,11 @@ fixture makes the flight raise, so a check that let a bad argument through fails
 instead of designing for 13 s and rewriting the checkout's XML.
 """
 
+import functools
+
 import pytest
 
-from conftest import exit_code
+from conftest import exit_code, help_text, one_error_line, refuse_calls
 from pyanalysis.cli import design_sas
 
 PROG = "design_sas.py"
@@ -22,25 +24,16 @@ PROG = "design_sas.py"
 def no_flight(monkeypatch):
     """The tool must not get as far as flying: fly_accelerating raises if it is reached."""
     import pyanalysis.comparison as comparison
-
-    def refuse(*a, **k):
-        raise AssertionError("design_sas.main went past its argument checks and started the flight")
-    monkeypatch.setattr(comparison, "fly_accelerating", refuse)
+    refuse_calls(monkeypatch, comparison, "fly_accelerating",
+                 error=AssertionError("design_sas.main went past its argument checks and started the flight"))
 
 
-def _one_line(code, lines, *says):
-    assert code == 2 and len(lines) == 1, lines
-    assert lines[0].startswith(f"{PROG}: error: "), lines
-    for s in says:
-        assert s in lines[0], lines
+_one_line = functools.partial(one_error_line, PROG)
 
 
 def test_help_says_what_it_writes(capsys):
     """--help: exit 0, the usage on stdout, the options and the default file named."""
-    with pytest.raises(SystemExit) as e:
-        design_sas.main(["--help"])
-    out = " ".join(capsys.readouterr().out.split())
-    assert e.value.code == 0 and out.startswith(f"usage: {PROG}")
+    out = help_text(design_sas.main, capsys, PROG)
     for s in ("--xml", "--root", "systems/P1127-sas.xml"):
         assert s in out, s
 

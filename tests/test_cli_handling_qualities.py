@@ -11,11 +11,12 @@ leaves no folder behind. An autouse fixture makes the flights raise, so a check 
 argument through fails loudly instead of flying.
 """
 
+import functools
 import json
 
 import pytest
 
-from conftest import exit_code
+from conftest import exit_code, help_text, one_error_line, refuse_calls
 from pyanalysis.cli import handling_qualities, run
 from pyanalysis.errors import ModelError
 
@@ -30,26 +31,15 @@ class Stop(ModelError):
 def no_flight(monkeypatch):
     """The flights raise Stop if reached (the tool imports them from pyanalysis.comparison)."""
     import pyanalysis.comparison as comparison
-
-    def refuse(*a, **k):
-        raise Stop("the flight was reached")
-    monkeypatch.setattr(comparison, "fly_accelerating", refuse)
-    monkeypatch.setattr(comparison, "fly_steady", refuse)
+    refuse_calls(monkeypatch, comparison, "fly_accelerating", "fly_steady", error=Stop("the flight was reached"))
 
 
-def _one_line(code, lines, *says):
-    assert code == 2 and len(lines) == 1, lines
-    assert lines[0].startswith(f"{PROG}: error: "), lines
-    for s in says:
-        assert s in lines[0], lines
+_one_line = functools.partial(one_error_line, PROG)
 
 
 def test_help_names_the_outputs_and_the_default_folder(capsys):
     """--help: exit 0, the usage on stdout, its options and the default out/handling_qualities."""
-    with pytest.raises(SystemExit) as e:
-        handling_qualities.main(["--help"])
-    out = " ".join(capsys.readouterr().out.split())
-    assert e.value.code == 0 and out.startswith(f"usage: {PROG}")
+    out = help_text(handling_qualities.main, capsys, PROG)
     for s in ("--out", "--page", "--no-figures", "--root", "--quiet", "out/handling_qualities",
               "MIL-F-8785C", "handling_qualities.csv"):
         assert s in out, s

@@ -10,11 +10,12 @@ asked for. An autouse fixture makes the comparison raise, so a check that let a 
 through fails loudly instead of running (and rewriting docs/).
 """
 
+import functools
 from pathlib import Path
 
 import pytest
 
-from conftest import REPO_ROOT, exit_code
+from conftest import REPO_ROOT, exit_code, help_text, one_error_line, refuse_calls
 from pyanalysis.cli import validate_table1
 
 PROG = "validate_table1.py"
@@ -24,17 +25,11 @@ PROG = "validate_table1.py"
 def no_work(monkeypatch):
     """validation_results raises if reached (the tool imports it from pyanalysis.comparison.validation_results)."""
     import pyanalysis.comparison.validation_results as validation
-
-    def refuse(*a, **k):
-        raise AssertionError("validate_table1.main went past its argument checks")
-    monkeypatch.setattr(validation, "validation_results", refuse)
+    refuse_calls(monkeypatch, validation, "validation_results",
+                 error=AssertionError("validate_table1.main went past its argument checks"))
 
 
-def _one_line(code, lines, *says):
-    assert code == 2 and len(lines) == 1, lines
-    assert lines[0].startswith(f"{PROG}: error: "), lines
-    for s in says:
-        assert s in lines[0], lines
+_one_line = functools.partial(one_error_line, PROG)
 
 
 def test_help_states_the_default_page(capsys):
@@ -42,10 +37,8 @@ def test_help_states_the_default_page(capsys):
     that there is none outside a checkout."""
     for default, says in ((Path("some/docs/validation.md"), "default: some/docs/validation.md"),
                           (None, "none outside a checkout")):
-        with pytest.raises(SystemExit) as e:
-            validate_table1.main(["--help"], default_out=default)
-        out = " ".join(capsys.readouterr().out.split())
-        assert e.value.code == 0 and out.startswith(f"usage: {PROG}") and says in out, out
+        out = help_text(validate_table1.main, capsys, PROG, default_out=default)
+        assert says in out, out
 
 
 def test_root_is_refused_with_its_reason(tmp_path, capsys):
