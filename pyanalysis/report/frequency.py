@@ -197,6 +197,17 @@ def _label(channel) -> tuple:
     return CHANNELS.get(channel, (f"{out} / {inp}", "output per input", inp, "input unit"))
 
 
+def _in_style(draw, *args) -> Path:
+    """``draw(plt, *args)`` inside the project's figure style (:data:`pyanalysis.report.plots.STYLE`):
+    matplotlib and the figures' module imported here, when a figure is drawn."""
+    import matplotlib
+    import matplotlib.pyplot as plt
+
+    from .plots import STYLE
+    with matplotlib.rc_context(STYLE):
+        return draw(plt, *args)
+
+
 def bode_figure(table: "pd.DataFrame", path: Path | str, title: str) -> Path:
     """The Bode plots: a column per transfer (magnitude above, phase below) against
     frequency, a line per speed.
@@ -210,12 +221,7 @@ def bode_figure(table: "pd.DataFrame", path: Path | str, title: str) -> Path:
     title : str
         The figure's title (names the data set and the transition).
     """
-    import matplotlib
-    import matplotlib.pyplot as plt
-
-    from .plots import STYLE
-    with matplotlib.rc_context(STYLE):
-        return _bode_figure(plt, table, path, title)
+    return _in_style(_bode_figure, table, path, title)
 
 
 def _bode_figure(plt, table, path, title):
@@ -265,12 +271,7 @@ def doublet_figure(table: "pd.DataFrame", path: Path | str, title: str) -> Path:
     title : str
         The figure's title (names the data set and the transition).
     """
-    import matplotlib
-    import matplotlib.pyplot as plt
-
-    from .plots import STYLE
-    with matplotlib.rc_context(STYLE):
-        return _doublet_figure(plt, table, path, title)
+    return _in_style(_doublet_figure, table, path, title)
 
 
 _MODEL_STYLE = {"jsbsim": dict(color="k", lw=1.4, ls="-", label="JSBSim (nonlinear)"),
