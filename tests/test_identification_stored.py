@@ -26,7 +26,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from conftest import quotes_off_their_lines, thesis_lines
+from conftest import REPO_ROOT, quotes_off_their_lines, thesis_lines
 from pyanalysis.errors import InputError
 from pyanalysis.identification.parameters import PARAMETERS, independent_values
 from pyanalysis.identification.stored import FIT_FILE, load_fit, save_fit
@@ -127,10 +127,25 @@ def test_save_fit_writes_what_json_reads_back(tmp_path):
     assert text.endswith("\n") and list(tmp_path.iterdir()) == [path]
     back = json.loads(text)
     assert back["parameters"] == NAMES and back["settings"] == settings
+    assert list(back)[0] == "generated_by" and back["generated_by"].startswith("python scripts/reconstruct.py (")
     r = back["readings"]["nozzles_zero"]
     assert r == {"x": [2.0 * i for i in range(8)], "cost": 7.0, "independent_cost": 99.0, "seeds": [1, 2],
                  "optima": [[2.0 * i for i in range(8)], [1.0] * 8], "costs": [7.0, 7.0], "evaluations": 42}
     assert all(type(v) is float for v in r["x"]) and type(r["evaluations"]) is int
+
+
+def test_each_stored_fit_says_it_is_generated_and_by_what(fit):
+    """Issue 28, item 2: the stored fits are generated files, named so: each opens with the
+    command that writes it, the fortran form's with its --form (the CLI's option, typed here
+    from scripts/reconstruct.py's --help: 'derived' or 'fortran'), and is byte for byte what
+    save_fit writes from what it holds (json's own indent=1 dump, newline-terminated)."""
+    dataset, stored = fit
+    command = {"reconstructed": "python scripts/reconstruct.py",
+               "reconstructed-fortran": "python scripts/reconstruct.py --form fortran"}[dataset]
+    assert list(stored)[0] == "generated_by" and stored["generated_by"].startswith(command + " (")
+    assert "do not edit by hand" in stored["generated_by"]
+    path = REPO_ROOT / "pyanalysis" / "identification" / "data" / f"{dataset}.json"
+    assert path.read_text() == json.dumps(stored, indent=1) + "\n"
 
 
 def test_the_stored_fits_are_finite_numbers(fit):

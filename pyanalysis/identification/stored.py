@@ -11,9 +11,27 @@ from ..errors import InputError
 from ..model.datasets import FIT_FORMS
 from .parameters import PARAMETERS
 
-__all__ = ["FIT_FILE", "load_fit", "save_fit"]
+__all__ = ["FIT_FILE", "generated_by", "load_fit", "save_fit"]
 
 FIT_FILE = "reconstructed.json"
+
+
+def generated_by(dataset: str) -> str:
+    """The ``generated_by`` line a stored fit carries first: the command that writes it. The
+    stored fits are generated files: among them, in ``settings.pinned_only.x``, copies of the
+    independent data set's values (the parameters that fit left free), which go stale when
+    the XML changes; ``test_stored_fit_is_current`` checks them against the model.
+
+    Examples
+    --------
+    >>> generated_by("reconstructed-fortran")
+    'python scripts/reconstruct.py --form fortran (pyanalysis.identification.stored.save_fit): do not edit by hand'
+    """
+    if dataset not in FIT_FORMS:
+        raise InputError(f"no stored fit of the data set {dataset!r}: the reconstructions are {', '.join(FIT_FORMS)}")
+    form = FIT_FORMS[dataset]
+    return (f"python scripts/reconstruct.py{'' if form == 'derived' else ' --form ' + form} "
+            f"(pyanalysis.identification.stored.save_fit): do not edit by hand")
 
 
 def _fit_path(dataset: str = "reconstructed") -> Path:
@@ -47,7 +65,8 @@ def save_fit(results: dict, settings: dict, path: Path | None = None, dataset: s
         Default the package's ``identification/data/<dataset>.json``.
     dataset : {"reconstructed", "reconstructed-fortran"}
     """
-    out = {"parameters": [p.name for p in PARAMETERS], "settings": settings, "readings": {}}
+    out = {"generated_by": generated_by(dataset), "parameters": [p.name for p in PARAMETERS], "settings": settings,
+           "readings": {}}
     for reading, r in results.items():
         out["readings"][reading] = {
             "x": [float(v) for v in r.x], "cost": float(r.cost), "independent_cost": float(r.independent_cost),
