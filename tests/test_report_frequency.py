@@ -1,6 +1,6 @@
 """pyanalysis.report.frequency: the Bode table of systems whose frequency response is known in
-closed form, the figures drawing what the tables hold, the doublets' table and peaks, and
-the CSV files with every column's unit."""
+closed form, the doublets' table and peaks, and the CSV files with every column's unit (the
+figures: tests/test_report_frequency_figures.py)."""
 
 import control
 import numpy as np
@@ -57,40 +57,6 @@ def test_bode_table_refuses_what_it_cannot_tabulate():
         fr.frequency_table([], OMEGA[::-1])
 
 
-def _capture(monkeypatch):
-    """Keep the figure save_figure is given (and write it as usual)."""
-    import pyanalysis.report.plots as plots
-    kept, save = [], plots.save_figure
-
-    def keep(fig, path, **kw):
-        kept.append([(ax.get_title(), [(ln.get_xdata(), ln.get_ydata()) for ln in ax.get_lines()])
-                     for ax in fig.axes])
-        return save(fig, path, **kw)
-    monkeypatch.setattr(plots, "save_figure", keep)
-    return kept
-
-
-def test_bode_figure_draws_the_table(tmp_path, monkeypatch):
-    """A line per speed in each column, magnitude above and phase below, the table's values."""
-    kept = _capture(monkeypatch)
-    t = pd.concat([_table(CASES["second order"][0], V_kts=120.0, point=3),
-                   _table(CASES["first order"][0], V_kts=200.0, point=5),
-                   _table(CASES["third order"][0], "aileron_norm", "p_rad_sec", V_kts=120.0, point=3)],
-                  ignore_index=True)
-    path = fr.bode_figure(t, tmp_path / "figures" / "bode.png", "test")
-    assert path.is_file() and path.stat().st_size > 0
-    (axes,) = kept
-    mag_q, mag_p, ph_q, ph_p = axes  # subplots row by row
-    assert "q / stick (rad/s per in)" in mag_q[0] and "p / aileron (rad/s per unit)" in mag_p[0]
-    q = t[t.output == "q_rad_sec"]
-    for (x, y), point in zip(mag_q[1], (3, 5)):
-        assert np.array_equal(y, q[q.point == point].magnitude_db.to_numpy())
-    for (x, y), point in zip(ph_q[1], (3, 5)):
-        assert np.array_equal(y, q[q.point == point].phase_deg.to_numpy())
-    (x, y), = ph_p[1]
-    assert np.array_equal(y, t[t.output == "p_rad_sec"].phase_deg.to_numpy())
-
-
 def _doublets():
     t = np.arange(361) / 120.0
     q = -0.01 * np.sin(np.pi * t)           # peak -0.01 at 0.5 s
@@ -114,24 +80,11 @@ def test_doublet_table_and_peaks():
     assert p.peak_jsbsim == pytest.approx(0.02 / np.e, rel=1e-12) and p.difference_pct == pytest.approx(-20.0, rel=1e-9)
 
 
-def test_doublet_figure_draws_the_table(tmp_path, monkeypatch):
-    kept = _capture(monkeypatch)
-    table = fr.doublet_table(_doublets())
-    fr.doublet_figure(table, tmp_path / "doublets.png", "test")
-    (axes,) = kept
-    (title_q, lines_q), (title_p, lines_p) = axes
-    assert title_q.startswith("120 kt: stick doublet \u00b10.1 in") and title_p.startswith("120 kt: aileron")
-    q = table[table.output == "q_rad_sec"]
-    assert np.array_equal(lines_q[0][1], q[q.model == "jsbsim"].output_value.to_numpy())
-    assert np.array_equal(lines_q[1][1], q[q.model == "linear"].output_value.to_numpy())
-
-
 def test_written_files_name_every_columns_unit(tmp_path):
     freq = _table(CASES["second order"][0])
     table = fr.doublet_table(_doublets())
     files = fr.write_frequency(freq, table, tmp_path, "test")
-    assert sorted(str(f.relative_to(tmp_path)) for f in files) == [
-        "doublets.csv", "figures/bode.png", "figures/doublets.png", "frequency_response.csv"]
+    assert sorted(str(f.relative_to(tmp_path)) for f in files) == ["doublets.csv", "frequency_response.csv"]
     for name, units in (("frequency_response.csv", fr.FREQUENCY_UNITS), ("doublets.csv", fr.DOUBLET_UNITS)):
         text = (tmp_path / name).read_text().splitlines()
         back = pd.read_csv(tmp_path / name, comment="#")
@@ -140,4 +93,4 @@ def test_written_files_name_every_columns_unit(tmp_path):
             assert f"# {col}: {units[col]}" in text, (name, col)
     back = pd.read_csv(tmp_path / "frequency_response.csv", comment="#")
     assert np.allclose(back.magnitude_db, freq.magnitude_db, rtol=1e-5, atol=1e-5)
-    assert fr.write_frequency(freq, table, tmp_path / "nofig", "test", figures=False)[-1].name == "doublets.csv"
+    assert not (tmp_path / "figures").exists()

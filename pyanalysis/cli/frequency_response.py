@@ -218,7 +218,7 @@ def main(argv=None) -> int:
     from ..report.linear_models import linear_models
     import control  # noqa: F401
     if args.figures:
-        import matplotlib.pyplot  # noqa: F401
+        from ..report.frequency_figures import write_figures  # and matplotlib, while the flights fly
     end_kts, by_target, flights = wait()
     why = _refusal(by_target, speeds, args.amplitude_stick, end_kts, args.root)
     if why:
@@ -244,9 +244,10 @@ def main(argv=None) -> int:
     ds = "P.1127 (independent data set) accelerating transition" + (
         "" if root_label(args.root) == root_label(None) else f", model {args.root}")
     with stage as work:
+        write_frequency(frequency, table, work, ds)
         if args.figures:
             progress("drawing figures")
-        write_frequency(frequency, table, work, ds, figures=args.figures)
+            write_figures(frequency, table, work, ds)
     progress.done()
     import sys
     for warning in warnings:

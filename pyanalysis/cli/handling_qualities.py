@@ -74,7 +74,9 @@ def main(argv=None) -> int:
     from ..comparison import fly_accelerating, fly_steady
     from ..model import load_fdm
     from ..report.export import HQ_UNITS, hq_table, write_csv
-    from ..report.handling_page import hq_figure, level_summary
+    from ..report.handling_page import level_summary
+    if args.figures:
+        from ..report.handling_figures import hq_figure
 
     t0 = time.perf_counter()
     progress = Progress(PROG, enabled=not args.quiet)
@@ -118,7 +120,8 @@ def _write_page(table, flights, fdm, held, hold, steady) -> None:
     from ..comparison import fly_accelerating
     from ..handling.sas import design
     from ..model import aircraft_data, xml_table
-    from ..report.handling_page import README_MARKERS, hq_figure, page, readme_block
+    from ..report.handling_figures import hq_figure
+    from ..report.handling_page import README_MARKERS, page, readme_block
     from .design_sas import DESIGN_EVERY_KTS
 
     repo = checkout_root()
