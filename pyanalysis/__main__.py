@@ -17,7 +17,6 @@ prints DIR, for ``fgfs --fg-aircraft=DIR --aircraft=P1127`` (:mod:`pyanalysis.fl
 
 from __future__ import annotations
 
-import argparse
 import sys
 
 

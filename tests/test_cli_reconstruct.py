@@ -1,8 +1,6 @@
 """pyanalysis.cli.reconstruct (``scripts/reconstruct.py``): --page-only refuses the fit's
 options it would ignore."""
 
-import pytest
-
 from pyanalysis.cli import reconstruct
 
 from conftest import exit_code

@@ -7,7 +7,7 @@ import pytest
 from scipy.io import loadmat
 
 from pyanalysis.handling.statespace import lateral_model_at, model_at
-from pyanalysis.report.linear_models import linear_models, write_linear_models
+from pyanalysis.report.linear_models import write_linear_models
 
 
 @pytest.fixture(scope="module")

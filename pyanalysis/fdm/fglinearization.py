@@ -76,7 +76,6 @@ import numpy as np
 from ..errors import InputError, ModelError
 from ..model import FlightState, apply_state, load_fdm
 from .trim import RESIDUALS
-from .trim import level_trim, trim_residuals  # noqa: F401  (moved to fdm.trim; old imports keep working)
 
 __all__ = [
     "CrossCheck",

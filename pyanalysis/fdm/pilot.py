@@ -19,7 +19,6 @@ heading). The scripts' holds (``ap/*``) stay off. The flight (:func:`fly_out_and
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 

@@ -22,6 +22,11 @@ def generated_by(dataset: str) -> str:
     independent data set's values (the parameters that fit left free), which go stale when
     the XML changes; ``test_stored_fit_is_current`` checks them against the model.
 
+    Parameters
+    ----------
+    dataset : {"reconstructed", "reconstructed-fortran"}
+        Which reconstruction (:data:`pyanalysis.model.datasets.FIT_FORMS`).
+
     Examples
     --------
     >>> generated_by("reconstructed-fortran")
