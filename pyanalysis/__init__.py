@@ -47,6 +47,11 @@ start-up time and listed here (``tests/test_package.py`` checks the rule):
   ``import pyanalysis`` is cheap;
 * the libraries of :data:`LAZY_LIBRARIES`: each is slow to import and needed by only
   some calls of the modules that use it, which import it inside those calls.
+
+matplotlib (about 1 s) is not among them: the figures live in modules of their own
+(:mod:`pyanalysis.report.plots` and the ``*_figures`` modules, ``studies.figures``), which
+import it at their top and which the tables' modules never import; the tools import them
+only when they draw, so the tables and ``--no-figures`` run without it.
 """
 
 from __future__ import annotations
@@ -73,7 +78,6 @@ _PUBLIC = {
 __all__ = sorted(_PUBLIC)
 
 LAZY_LIBRARIES = {
-    "matplotlib": "about 1 s; only the drawing functions need it, so the tables and --no-figures run without it",
     "control": "python-control, about 1.5 s; only the state-space models and responses need it",
     "scipy": "0.3-1 s a submodule (optimize, interpolate, io, stats); each is needed by a few functions",
     "pandas": "about 0.5 s; the model, the trims and the closed form work on numpy alone",

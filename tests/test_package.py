@@ -140,3 +140,32 @@ def test_imports_are_at_the_top_but_the_documented_lazy_ones():
             if module.split(".")[0] not in pyanalysis.LAZY_LIBRARIES:
                 hidden.append(f"{rel}:{line}: {module}")
     assert not hidden, hidden
+
+
+def test_every_lazy_library_is_imported_lazily_somewhere():
+    """LAZY_LIBRARIES lists what is kept lazy, not what once was: each entry is imported inside
+    a function of some module outside the tools (a stale entry would let a new hidden import
+    through unexplained)."""
+    used = set()
+    for path in (REPO_ROOT / "pyanalysis").rglob("*.py"):
+        if "cli" in path.relative_to(REPO_ROOT / "pyanalysis").parts or path.name == "__main__.py":
+            continue
+        used |= {m.split(".")[0] for _, m in _imports_inside_functions(path) if not m.startswith(".")}
+    assert set(pyanalysis.LAZY_LIBRARIES) <= used, sorted(set(pyanalysis.LAZY_LIBRARIES) - used)
+
+
+def test_the_tables_modules_import_without_matplotlib():
+    """The import rule's promise for the figures: the modules that write a run's tables and
+    pages (what --no-figures runs) load neither matplotlib nor any figure module."""
+    tables = ("pyanalysis.report.export", "pyanalysis.report.lateral_tables", "pyanalysis.report.run_report",
+              "pyanalysis.report.linear_models", "pyanalysis.report.frequency", "pyanalysis.report.handling_page",
+              "pyanalysis.report.csvfile", "pyanalysis.handling.levels", "pyanalysis.fdm.transition_flights",
+              "pyanalysis.comparison", "pyanalysis.thesis.transition_programs")
+    code = ("import importlib, sys\n"
+            f"for m in {tables!r}:\n"
+            "    importlib.import_module(m)\n"
+            "print(sorted(m for m in sys.modules if m.split('.')[0] == 'matplotlib' or m.endswith('figures')"
+            " or m == 'pyanalysis.report.plots'))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=REPO_ROOT)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "[]", out.stdout
