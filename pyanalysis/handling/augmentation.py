@@ -235,7 +235,7 @@ def hover_bandwidth(point, fdm) -> list:
     A = longitudinal_closed_loop(point, fdm)
     d = point.derivs[("jsbsim", "body_cg")]
     b = input_matrix(d, point.controls["jsbsim"])[:, 0]
-    Kt, Ki = fdm["sas/ktheta-in_per_rad"], fdm["sas/ki-in_per_rad_sec"]
+    Kt = fdm["sas/ktheta-in_per_rad"]  # the integral's gain acts inside A; the stick enters xi's rate
     per_stick = math.radians(fdm["sas/theta-per-stick-deg"])
     Bp = np.zeros((A.shape[0], 1))
     Bp[:4, 0] = b * Kt * per_stick
