@@ -5,8 +5,8 @@
 * :func:`doublet_figure`: a doublet's response of JSBSim and of the linear model, side by
   side, a panel per speed and input.
 
-Drawn in the project's style (:data:`pyanalysis.report.plots.STYLE`) inside
-:func:`matplotlib.rc_context`, saved and closed by :func:`pyanalysis.report.plots.save_figure`.
+Drawn in the project's style (:func:`pyanalysis.report.plots.styled`), saved and closed by
+:func:`pyanalysis.report.plots.save_figure`.
 This module imports matplotlib: the tools import it only when they draw.
 """
 
@@ -14,13 +14,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.ticker import MaxNLocator, NullLocator
 
 from .frequency import CHANNELS
-from .plots import STYLE, save_figure
+from .plots import save_figure, styled
 
 __all__ = ["bode_figure", "doublet_figure", "write_figures"]
 
@@ -39,12 +38,7 @@ def _label(channel) -> tuple:
     return CHANNELS.get(channel, (f"{out} / {inp}", "output per input", inp, "input unit"))
 
 
-def _in_style(draw, *args) -> Path:
-    """``draw(plt, *args)`` inside the project's figure style (:data:`pyanalysis.report.plots.STYLE`)."""
-    with matplotlib.rc_context(STYLE):
-        return draw(plt, *args)
-
-
+@styled
 def bode_figure(table, path: Path | str, title: str) -> Path:
     """The Bode plots: a column per transfer (magnitude above, phase below) against
     frequency, a line per speed.
@@ -58,10 +52,6 @@ def bode_figure(table, path: Path | str, title: str) -> Path:
     title : str
         The figure's title (names the data set and the transition).
     """
-    return _in_style(_bode_figure, table, path, title)
-
-
-def _bode_figure(plt, table, path, title):
     channels = _channels(table)
     n = max(1, len(channels))
     fig, axes = plt.subplots(2, n, figsize=(5.0 * n, 6.0), sharex="col", squeeze=False)
@@ -93,6 +83,11 @@ def _bode_figure(plt, table, path, title):
     return save_figure(fig, path, dpi=100, pil_kwargs={"compress_level": 1})
 
 
+_MODEL_STYLE = {"jsbsim": dict(color="k", lw=1.4, ls="-", label="JSBSim (nonlinear)"),
+                "linear": dict(color="C3", lw=1.2, ls="--", label="linear model")}
+
+
+@styled
 def doublet_figure(table, path: Path | str, title: str) -> Path:
     """The doublets: a row per speed, a column per input, JSBSim's response and the
     linear model's against time.
@@ -106,14 +101,6 @@ def doublet_figure(table, path: Path | str, title: str) -> Path:
     title : str
         The figure's title (names the data set and the transition).
     """
-    return _in_style(_doublet_figure, table, path, title)
-
-
-_MODEL_STYLE = {"jsbsim": dict(color="k", lw=1.4, ls="-", label="JSBSim (nonlinear)"),
-                "linear": dict(color="C3", lw=1.2, ls="--", label="linear model")}
-
-
-def _doublet_figure(plt, table, path, title):
     channels = _channels(table)
     points = list(dict.fromkeys(table.point))
     rows, cols = max(1, len(points)), max(1, len(channels))

@@ -1,8 +1,8 @@
 """The figure of a transition's lateral-directional roots, ``figures/lateral_roots.png``.
 
 Drawn from ``lateral_roots.csv``'s table (:func:`pyanalysis.report.lateral_tables.lateral_root_table`)
-in the conventions of :mod:`pyanalysis.report.plots`: its style inside
-:func:`matplotlib.rc_context`, fixed margins, fixed legend places, saved by
+in the conventions of :mod:`pyanalysis.report.plots`: its style (:func:`~pyanalysis.report.plots.styled`),
+fixed margins, fixed legend places, saved by
 :func:`pyanalysis.report.plots.save_figure`. Only the tools drawing figures import this module
 (the tables' :mod:`pyanalysis.report.lateral_tables` does not), so the tables import without
 matplotlib.
@@ -12,17 +12,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from .plots import STYLE, save_figure
+from .plots import save_figure, styled
 
 __all__ = ["lateral_roots_figure"]
 
 _COLORS = {"dutch_roll": "C0", "roll_spiral_oscillation": "C3", "roll_subsidence": "C1", "spiral": "C2"}
 
 
+@styled
 def lateral_roots_figure(roots: pd.DataFrame, path: Path | str, title: str) -> Path:
     """The lateral roots along a transition: real parts and the oscillatory modes' frequency
     against airspeed, with time to double of the most unstable root.
@@ -36,11 +36,6 @@ def lateral_roots_figure(roots: pd.DataFrame, path: Path | str, title: str) -> P
     title : str
         The figure's title (names the data set and the transition).
     """
-    with matplotlib.rc_context(STYLE):
-        return _lateral_roots_figure(plt, roots, path, title)
-
-
-def _lateral_roots_figure(plt, roots, path, title):
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.13, top=0.84, wspace=0.25)  # no layout engine: cheaper
     roots = roots[roots.im >= 0]

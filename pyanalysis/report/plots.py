@@ -62,6 +62,7 @@ from ..errors import InputError
 
 __all__ = [
     "STYLE",
+    "styled",
     "TRANSITIONS",
     "PERFORMANCE_REQUIRED",
     "DERIVATIVE_REQUIRED",
@@ -220,8 +221,15 @@ _NOTE = dict(fontsize="x-small", color="0.3",
              bbox=dict(facecolor="white", alpha=0.8, edgecolor="none", pad=1.0))
 
 
-def _styled(func):
-    """Run ``func`` inside :func:`matplotlib.rc_context` with the module's style."""
+def styled(func):
+    """Run ``func`` inside :func:`matplotlib.rc_context` with :data:`STYLE`: the decorator of
+    every figure of the package's report (this module's and the ``*_figures`` modules').
+
+    Parameters
+    ----------
+    func : callable
+        A function that draws (and saves) a figure.
+    """
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
         with matplotlib.rc_context(STYLE):
@@ -442,7 +450,7 @@ def _span_limits(y: np.ndarray, margin: float = 0.05) -> tuple[float, float]:
 
 # --------------------------------------------------------------------------- performance
 
-@_styled
+@styled
 def _performance_figure(timeseries: pd.DataFrame, transition: str, dataset: str | None = None):
     """Build (not save) the performance figure; the caller closes it."""
     _require(timeseries, PERFORMANCE_REQUIRED, "timeseries")
@@ -495,7 +503,7 @@ def _performance_figure(timeseries: pd.DataFrame, transition: str, dataset: str 
     return fig
 
 
-@_styled
+@styled
 def performance_figures(timeseries: pd.DataFrame, out_dir: Path | str,
                         transition: str = "accelerating", dataset: str | None = None) -> list[Path]:
     """Plot nozzle angle, angle of attack and climb angle against speed (thesis Figs. 15-18).
@@ -580,7 +588,7 @@ class _DerivativeGrid:
     notes, legend) and rescales every panel. The caller closes :attr:`fig`.
     """
 
-    @_styled
+    @styled
     def __init__(self):
         # Not sharex: sharing makes every limit change visit all the siblings;
         # draw() sets one x range on all.
@@ -598,7 +606,7 @@ class _DerivativeGrid:
         _fixed_axis_labels(*axs.flat, y_pt=40.0)
         self._added: list = []
 
-    @_styled
+    @styled
     def draw(self, derivatives: pd.DataFrame, axes: str, transition: str, stalled_kts=(), dataset: str | None = None):
         """Draw the rows of ``derivatives`` in ``axes``, ``stalled_kts`` spans shaded; returns :attr:`fig`."""
         _require(derivatives, DERIVATIVE_REQUIRED, "derivatives")
@@ -661,7 +669,7 @@ class _DerivativeGrid:
                                                frameon=False))
         return self.fig
 
-    @_styled
+    @styled
     def save(self, path: Path) -> Path:
         """Write the figure as drawn to ``path``."""
         self.fig.savefig(path, **_SAVE_KW)
@@ -786,7 +794,7 @@ def _root_scatter(ax, re_, im, v, norm, marker, size, z, hollow: bool):
                       linewidths=0.3, zorder=z)
 
 
-@_styled
+@styled
 def _roots_figure(roots: pd.DataFrame, transition: str, dataset: str | None = None):
     """Build (not save) the roots figure; the caller closes it."""
     _require(roots, ROOT_REQUIRED, "roots")
@@ -858,7 +866,7 @@ def _roots_figure(roots: pd.DataFrame, transition: str, dataset: str | None = No
     return fig
 
 
-@_styled
+@styled
 def root_figures(roots: pd.DataFrame, out_dir: Path | str, transition: str = "accelerating",
                  dataset: str | None = None) -> list[Path]:
     """Plot the stability roots in the complex plane, a panel per speed band.
@@ -972,7 +980,7 @@ _TIME_HISTORY_LEGEND = {"u_fps": "u (body x, forward)", "w_fps": "w (body z, dow
                         "thrust_cold_lbf": "cold (front nozzles)", "thrust_hot_lbf": "hot (rear nozzles)"}
 
 
-@_styled
+@styled
 def _time_history_figure(timeseries: pd.DataFrame, units: dict, title: str):
     """Build (not save) the time-history figure; the caller closes it."""
     _require(timeseries, ("t_s",), "timeseries")
@@ -1034,7 +1042,7 @@ def _time_history_figure(timeseries: pd.DataFrame, units: dict, title: str):
     return fig
 
 
-@_styled
+@styled
 def time_history_figure(timeseries: pd.DataFrame, path: Path | str, units: dict, title: str) -> Path:
     """Plot a flight's time history: each quantity of :data:`TIME_HISTORY_PANELS` present in
     ``timeseries`` against time, three panels a row, its unit on its axis (issue 21).
@@ -1073,7 +1081,7 @@ _FORM_STYLE = {
 }
 
 
-@_styled
+@styled
 def forms_figure(curves: dict, path: Path | str, title: str = "") -> Path:
     """The FDM beside the closed form's forms along both transitions: M_w about the CG and
     the largest real part of the roots against airspeed.
