@@ -16,6 +16,13 @@ __all__ = ["FIT_FILE", "generated_by", "load_fit", "save_fit"]
 FIT_FILE = "reconstructed.json"
 
 
+def _fit_form(dataset: str) -> str:
+    """The closed form ``dataset`` was fitted through; an InputError if it has no stored fit."""
+    if dataset not in FIT_FORMS:
+        raise InputError(f"no stored fit of the data set {dataset!r}: the reconstructions are {', '.join(FIT_FORMS)}")
+    return FIT_FORMS[dataset]
+
+
 def generated_by(dataset: str) -> str:
     """The ``generated_by`` line a stored fit carries first: the command that writes it. The
     stored fits are generated files: among them, in ``settings.pinned_only.x``, copies of the
@@ -32,9 +39,7 @@ def generated_by(dataset: str) -> str:
     >>> generated_by("reconstructed-fortran")
     'python scripts/reconstruct.py --form fortran (pyanalysis.identification.stored.save_fit): do not edit by hand'
     """
-    if dataset not in FIT_FORMS:
-        raise InputError(f"no stored fit of the data set {dataset!r}: the reconstructions are {', '.join(FIT_FORMS)}")
-    form = FIT_FORMS[dataset]
+    form = _fit_form(dataset)
     return (f"python scripts/reconstruct.py{'' if form == 'derived' else ' --form ' + form} "
             f"(pyanalysis.identification.stored.save_fit): do not edit by hand")
 
@@ -52,8 +57,7 @@ def load_fit(dataset: str = "reconstructed") -> dict:
     dataset : {"reconstructed", "reconstructed-fortran"}
         Which reconstruction (:data:`pyanalysis.identification.dataset.FIT_FORMS`).
     """
-    if dataset not in FIT_FORMS:
-        raise InputError(f"no stored fit of the data set {dataset!r}: the reconstructions are {', '.join(FIT_FORMS)}")
+    _fit_form(dataset)
     return json.loads(_fit_path(dataset).read_text())
 
 
