@@ -184,13 +184,13 @@ def main(argv=None) -> int:
             gc.enable()
 
 
-def _write_flight(args, out, tr, ds: str) -> None:
+def _write_flight(args, out, tr, ds: str, aircraft) -> None:
     """The outputs that need the flight and its points only, not the derivative, root and
     handling tables: timeseries.csv, control_derivatives.csv, derivatives_nondimensional.csv,
     mode_shapes.csv, the lateral tables and, with ``--figures``, the time history and the
-    lateral roots. :func:`_write` runs this in a second process beside its own tables."""
+    lateral roots. :func:`_write` runs this in a second process beside its own tables, and
+    hands it the flown aircraft's data (``aircraft``, :func:`pyanalysis.model.aircraft_data`)."""
     from ..fdm.transition_flights import TIMESERIES_UNITS
-    from ..model import aircraft_data, load_fdm
     from ..report.export import (CONTROL_UNITS, MODE_SHAPE_UNITS, NONDIMENSIONAL_UNITS, control_table,
                                  mode_shape_table, nondimensional_table, write_csv)
     from ..report.lateral_tables import lateral_root_table, write_lateral
@@ -198,7 +198,7 @@ def _write_flight(args, out, tr, ds: str) -> None:
     write_csv(tr.timeseries, out / "timeseries.csv", TIMESERIES_UNITS, f"{ds} accelerating transition in JSBSim")
     write_csv(control_table(tr.points), out / "control_derivatives.csv", CONTROL_UNITS,
               f"{ds} accelerating transition: control derivatives")
-    write_csv(nondimensional_table(tr.points, aircraft_data(load_fdm(args.root, dataset=args.dataset))),
+    write_csv(nondimensional_table(tr.points, aircraft),
               out / "derivatives_nondimensional.csv", NONDIMENSIONAL_UNITS,
               f"{ds} accelerating transition: the derivatives as coefficient derivatives")
     write_csv(mode_shape_table(tr.points), out / "mode_shapes.csv", MODE_SHAPE_UNITS,
@@ -217,16 +217,17 @@ def _write_flight(args, out, tr, ds: str) -> None:
         performance_figures(tr.timeseries, out / "figures", transition="accelerating", dataset=args.dataset)
 
 
-def _write(args, out, tr, progress, t0, fdm=None, shown=None) -> int:
+def _write(args, out, tr, progress, t0, fdm, shown=None) -> int:
     """The outputs of a flown transition (:func:`main`'s second half): the flight's own
     tables in a forked process (:func:`_write_flight`), the derivative, root and handling
     tables, the figures from them and the report here (:func:`_write_rest`). If this process
     fails or is interrupted the forked writer is stopped, so that nothing of the run is written
     after its partial folder is removed (:class:`pyanalysis.cli.staged`)."""
     from . import forked
+    from ..model import aircraft_data
 
     ds = f"P.1127 ({args.dataset} data set)"
-    flight_tables = forked.start(_write_flight, args=args, out=out, tr=tr, ds=ds)
+    flight_tables = forked.start(_write_flight, args=args, out=out, tr=tr, ds=ds, aircraft=aircraft_data(fdm))
     try:
         return _write_rest(args, out, tr, progress, t0, fdm, shown, ds, flight_tables)
     except BaseException:
@@ -238,12 +239,9 @@ def _write_rest(args, out, tr, progress, t0, fdm, shown, ds, flight_tables) -> i
     """:func:`_write`'s tables, figures and report, beside the forked ``flight_tables``."""
     import pandas as pd
 
-    from ..model import load_fdm
     from ..report.export import (HQ_UNITS, HS_NOTE, ROOT_UNITS, UNITS, derivative_table, hawker_siddeley_table,
                                  hq_table, root_table, table1_markdown, write_csv)
     derivs = pd.concat([derivative_table(tr.points), hawker_siddeley_table(tr.points)], ignore_index=True)
-    if fdm is None:
-        fdm = load_fdm(args.root, dataset=args.dataset)  # for the SAS gains and the end's envelope check
     from ..handling.levels import transition_levels
     hq = hq_table(transition_levels(tr, fdm))
     write_csv(hq, out / "handling_qualities.csv", HQ_UNITS,

@@ -79,7 +79,8 @@ def main(argv=None) -> int:
         write_csv(control_table(tr.points), out / "control_derivatives.csv", CONTROL_UNITS,
                   f"P.1127 ({args.dataset} data set) nonaccelerating transition: control derivatives")
         from ..handling.levels import transition_levels
-        hq = hq_table(transition_levels(tr, load_fdm(args.root, dataset=args.dataset)))
+        fdm = load_fdm(args.root, dataset=args.dataset)  # the SAS gains' and the aircraft's data
+        hq = hq_table(transition_levels(tr, fdm))
         write_csv(hq, out / "handling_qualities.csv", HQ_UNITS,
                   f"P.1127 ({args.dataset} data set) nonaccelerating transition: MIL-F-8785C levels, open loop and "
                   "with the SAS")
@@ -88,7 +89,7 @@ def main(argv=None) -> int:
         from ..report.export import MODE_SHAPE_UNITS, NONDIMENSIONAL_UNITS, mode_shape_table, nondimensional_table
         write_csv(mode_shape_table(tr.points), out / "mode_shapes.csv", MODE_SHAPE_UNITS,
                   f"P.1127 ({args.dataset} data set) nonaccelerating transition: longitudinal mode shapes (theta = 1 rad)")
-        write_csv(nondimensional_table(tr.points, aircraft_data(load_fdm(args.root, dataset=args.dataset))),
+        write_csv(nondimensional_table(tr.points, aircraft_data(fdm)),
                   out / "derivatives_nondimensional.csv", NONDIMENSIONAL_UNITS,
                   f"P.1127 ({args.dataset} data set) nonaccelerating transition: the derivatives as coefficient derivatives")
         write_csv(root_table(tr.points, lateral=True), out / "roots.csv", ROOT_UNITS, f"P.1127 ({args.dataset} data set) nonaccelerating transition: roots about the CG")
