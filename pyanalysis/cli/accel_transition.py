@@ -158,7 +158,8 @@ def main(argv=None) -> int:
         # JSBSim's own linearizer runs in the background while the tables and figures
         # are made; its roots join roots.csv.
         tr = fly_accelerating(fglin_above_kts=30.0, fglin_background=True, fglin_every_kts=FGLIN_EVERY_KTS, **flight)
-        fdm = None
+        from ..model import load_fdm
+        fdm = load_fdm(args.root, dataset=args.dataset)  # the SAS gains', the envelope check's, the aircraft's data
     else:
         # The flight in a forked process while this one imports pandas and the tables'
         # modules: the two are the run's critical path (pyanalysis.cli.forked).
